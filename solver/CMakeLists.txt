@@ -6,6 +6,8 @@ add_library(relsph_solver
   src/instances_1d_wendland.cpp
   src/instances_2d.cpp
   src/instances_3d.cpp
+  src/instances_gr.cpp
+  src/metric_profiles.cpp
   src/placement_multi_d.cpp
   src/output.cpp
   src/scene.cpp)

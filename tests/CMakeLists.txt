@@ -18,6 +18,7 @@ gtest_discover_tests(relsph_exact_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT
 
 add_executable(relsph_solver_tests
   unit/solver/test_kernels.cpp
+  unit/solver/test_metric.cpp
   unit/solver/test_neighbours.cpp
   unit/solver/test_pair_sums.cpp
   unit/solver/test_recovery.cpp
@@ -33,6 +34,18 @@ target_link_libraries(relsph_allocation_tests PRIVATE relsph::solver GTest::gtes
 # GCC 12 misreads the replaced operator new/delete pair as mismatched.
 target_compile_options(relsph_allocation_tests PRIVATE -Wno-mismatched-new-delete)
 gtest_discover_tests(relsph_allocation_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# A curved metric without its components must not compile (metric.hpp, MetricPolicy): the file is
+# compiled as it is (the static_assert must fire) and, as a control, with a complete metric.
+get_target_property(relsph_eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+set(relsph_compile_fail_command ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only
+    -I${PROJECT_SOURCE_DIR}/solver/include -I${relsph_eigen_include}
+    ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/incomplete_metric.cpp)
+add_test(NAME compile_fail.incomplete_metric COMMAND ${relsph_compile_fail_command})
+set_tests_properties(compile_fail.incomplete_metric PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "curved but does not provide its components")
+add_test(NAME compile_fail.complete_metric_control COMMAND ${relsph_compile_fail_command} -DRELSPH_CONTROL)
+set_tests_properties(compile_fail.complete_metric_control PROPERTIES LABELS unit)
 
 # Harness tests: norms and orders on synthetic data, gates that must fail.
 add_executable(relsph_verification_tests unit/verification/test_norms.cpp

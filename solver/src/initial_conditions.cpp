@@ -104,7 +104,17 @@ double BaryonCumulative::invert(double target) const {
   return x;
 }
 
+namespace {
+InitialProfile make_flat_profile(const Scene& scene, long count);
+}  // namespace
+
 InitialProfile make_profile(const Scene& scene, long count) {
+  if (scene.metric.flat()) return make_flat_profile(scene, count);
+  return make_metric_profile(scene, make_flat_profile(scene, count));
+}
+
+namespace {
+InitialProfile make_flat_profile(const Scene& scene, long count) {
   const InitialState& in = scene.initial;
   const double resolution = static_cast<double>(count > 0 ? count : in.particles);
   const double gamma_eos = scene.gamma;
@@ -248,11 +258,14 @@ InitialProfile make_profile(const Scene& scene, long count) {
     p.lorentz = [=](double x) { return lorentz_from_velocity(local(x).v); };
   } else if (in.type == "vortex" || in.type == "noh") {
     // Not planar: placement_multi_d.cpp evaluates these set-ups at points.
+  } else if (in.type == "stationary") {
+    // Only in a curved metric: metric_profiles.cpp.
   } else {
     throw InputError(scene.file.string() + ": unsupported initial.type '" + in.type + "'");
   }
   return p;
 }
+}  // namespace
 
 ParticleSet<1> place_particles_1d(const Scene& scene, const InitialProfile& profile, long count) {
   const double xmin = scene.domain.x().min;

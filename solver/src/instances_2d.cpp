@@ -19,6 +19,7 @@ const std::vector<Configuration>& configuration_table() {
     for (auto& c : configurations_1d_wendland()) all.push_back(c);
     for (auto& c : configurations_2d()) all.push_back(c);
     for (auto& c : configurations_3d()) all.push_back(c);
+    for (auto& c : configurations_gr()) all.push_back(c);
     return all;
   }();
   return table;

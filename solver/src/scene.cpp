@@ -118,7 +118,15 @@ const Schema& scene_schema() {
                           {"strength", number()},
                           {"boost", {Kind::NumberArray, nullptr}},
                           {"centre", {Kind::NumberArray, nullptr}},
-                          {"geometry", string()}});
+                          {"geometry", string()},
+                          {"ux", number()}});
+    s["metric"] = table({{"type", string()},
+                         {"amplitude", number()},
+                         {"wavelength", number()},
+                         {"lapse_amplitude", number()},
+                         {"radial_amplitude", number()},
+                         {"mass", number()},
+                         {"spin", number()}});
     s["verify"] = table({{"reference", string()},
                          {"fields", {Kind::StringArray, nullptr}},
                          {"average", string()},
@@ -421,6 +429,61 @@ ProfileLine profile_line(const Scene& s, const Reader& r) {
   return line;
 }
 
+// [metric]: each metric type takes its own keys; keys of another metric (or any metric key in a
+// flat scene) are errors.
+void read_metric(Scene& s, const Reader& r) {
+  MetricParams& m = s.metric;
+  m.type = r.choice("metric.type", "minkowski", {"minkowski", "gauge_wave", "static_lapse", "kerr_schild"});
+  const std::vector<std::pair<std::string, std::vector<std::string>>> keys{
+      {"minkowski", {}},
+      {"gauge_wave", {"amplitude", "wavelength"}},
+      {"static_lapse", {"lapse_amplitude", "radial_amplitude"}},
+      {"kerr_schild", {"mass", "spin"}}};
+  for (const auto& [type, names] : keys) {
+    if (type == m.type) continue;
+    for (const auto& k : names) {
+      const std::string path = "metric." + k;
+      require(!r.find(path), r, path, "belongs to metric.type = '" + type + "', not '" + m.type + "'");
+    }
+  }
+  m.amplitude = r.number("metric.amplitude", m.amplitude);
+  m.wavelength = r.number("metric.wavelength", m.wavelength);
+  m.lapse_amplitude = r.number("metric.lapse_amplitude", m.lapse_amplitude);
+  m.radial_amplitude = r.number("metric.radial_amplitude", m.radial_amplitude);
+  m.mass = r.number("metric.mass", m.mass);
+  m.spin = r.number("metric.spin", m.spin);
+  require(std::abs(m.amplitude) < 1.0, r, "metric.amplitude", "|A| must be < 1 (H = 1 - A sin > 0)");
+  require(m.wavelength > 0.0 && std::isfinite(m.wavelength), r, "metric.wavelength", "must be finite and > 0");
+  require(std::abs(m.lapse_amplitude) < 1.0, r, "metric.lapse_amplitude", "|a| must be < 1 (alpha > 0)");
+  require(std::abs(m.radial_amplitude) < 1.0, r, "metric.radial_amplitude", "|b| must be < 1 (B > 0)");
+  require(m.mass > 0.0 && std::isfinite(m.mass), r, "metric.mass", "must be finite and > 0");
+  require(std::abs(m.spin) <= m.mass, r, "metric.spin", "|a| must not exceed the mass M");
+  require(m.type != "kerr_schild" || s.dimension > 1 || m.spin == 0.0, r, "metric.spin",
+          "a 1-D run on the x axis needs spin 0 (frame dragging moves it off the axis)");
+  const InitialState& in = s.initial;
+  require(in.type != "stationary" || m.type == "static_lapse", r, "initial.type",
+          "'stationary' is the equilibrium of metric.type = 'static_lapse'");
+  if (m.type == "gauge_wave") {
+    require(s.dimension == 1, r, "metric.type", "the gauge wave is set up for 1-D runs so far");
+    require(in.type == "sine", r, "initial.type",
+            "under the gauge wave, initial states are flat-space advection profiles ('sine'; amplitude 0 for a uniform gas)");
+    const Axis& x = s.domain.x();
+    const double periods = x.length() / m.wavelength;
+    require(x.periodic() && std::abs(periods - std::round(periods)) < 1e-12, r, "metric.wavelength",
+            "must divide the periodic x extent (the metric must be periodic too)");
+  }
+  if (m.type == "static_lapse") {
+    require(s.dimension == 1, r, "metric.type", "the static lapse is set up for 1-D runs so far");
+    require(in.type == "stationary", r, "initial.type", "under the static lapse, the initial state is 'stationary'");
+    const Axis& x = s.domain.x();
+    require(x.periodic() && std::abs(x.length() - std::round(x.length())) < 1e-12, r, "domain.xmax",
+            "the static lapse has period 1: the x extent must be periodic and a whole number of periods");
+  }
+  if (in.type == "stationary") {
+    require(s.eos == "ideal", r, "physics.eos", "the stationary state is set up for the ideal gas only");
+  }
+}
+
 Scene build_scene(toml::table root, const std::string& origin, const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) apply_override(root, o, origin);
   validate(root, scene_schema(), "", origin);
@@ -503,7 +566,7 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
 
   InitialState& in = s.initial;
   in.type = r.choice("initial.type", "", {"riemann", "sine", "square", "wall_inflow", "simple_wave",
-                                           "pulse", "vortex", "noh"});
+                                           "pulse", "vortex", "noh", "stationary"});
   require(s.dimension > 1 || (in.type != "vortex" && in.type != "noh"), r, "initial.type",
           "is a 2-D/3-D set-up (physics.dimension = 1)");
   in.particles = r.integer("initial.particles", 0);
@@ -586,6 +649,13 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
     require(in.rho_ref > 0.0, r, "initial.rho_ref", "must be > 0");
     require(in.p_ref > 0.0, r, "initial.p_ref", "must be > 0");
     require(std::abs(in.v_max) < 1.0, r, "initial.v_max", "|v_max| must be < 1");
+  } else if (in.type == "stationary") {
+    in.rho_ref = r.required_number("initial.rho_ref");
+    in.K = r.required_number("initial.K");
+    in.ux = r.number("initial.ux", 0.0);
+    require(in.rho_ref > 0.0, r, "initial.rho_ref", "must be > 0");
+    require(in.K > 0.0, r, "initial.K", "must be > 0");
+    require(std::isfinite(in.ux), r, "initial.ux", "must be finite");
   } else if (in.type == "pulse") {
     in.rho_ref = r.required_number("initial.rho_ref");
     in.K = r.required_number("initial.K");
@@ -635,6 +705,7 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
   if (in.type == "simple_wave" || in.type == "pulse") {
     require(s.eos == "ideal", r, "physics.eos", "simple waves are set up for the ideal gas only");
   }
+  read_metric(s, r);
   s.line = profile_line(s, r);
   if (in.type == "riemann" && !in.waves.empty()) {
     // Left state on [0, x0), right state on [x0, period): interfaces at s = x0 and s = 0.

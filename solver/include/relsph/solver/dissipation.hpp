@@ -54,19 +54,28 @@ struct SwitchedDissipation {
   static constexpr bool evolves = true;
 };
 
-/// max(0, lambda+, -lambda-) for a fluid with velocity component v_par along the line of
-/// sight, squared transverse velocity v_perp2, Lorentz factor gamma and sound speed cs:
+/// The characteristic speeds lambda± of a fluid with velocity component v_par along the line
+/// of sight, squared transverse velocity v_perp2, Lorentz factor gamma and sound speed cs:
 /// lambda± = [v_par (1 - c^2) ± c sqrt((1 - v^2)(1 - v_par^2 - v_perp^2 c^2))] / (1 - v^2 c^2),
 /// with 1 - v^2 = gamma^-2 and 1 - v_par^2 - v_perp^2 c^2 = gamma^-2 + v_perp^2 (1 - c^2) so that
 /// nothing is formed by cancellation when gamma >> 1.
-inline double extreme_signal_speed(double v_par, double v_perp2, double gamma, double cs) {
+inline void signal_speeds(double v_par, double v_perp2, double gamma, double cs, double& lp,
+                          double& lm) {
   const double c2 = cs * cs;
   const double inv_g2 = 1.0 / (gamma * gamma);
   const double v2 = v_par * v_par + v_perp2;
   const double root = cs * std::sqrt(inv_g2 * (inv_g2 + v_perp2 * (1.0 - c2)));
   const double den = 1.0 - v2 * c2;
-  const double lp = (v_par * (1.0 - c2) + root) / den;
-  const double lm = (v_par * (1.0 - c2) - root) / den;
+  lp = (v_par * (1.0 - c2) + root) / den;
+  lm = (v_par * (1.0 - c2) - root) / den;
+}
+
+/// max(0, lambda+, -lambda-): the largest speed at which a signal leaves the particle along the
+/// line of sight.
+inline double extreme_signal_speed(double v_par, double v_perp2, double gamma, double cs) {
+  double lp = 0.0;
+  double lm = 0.0;
+  signal_speeds(v_par, v_perp2, gamma, cs, lp, lm);
   return std::max({0.0, lp, -lm});
 }
 

@@ -50,7 +50,31 @@ void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors& f, in
     double omega = 1.0;
     if constexpr (Physics::grad_h) omega = p.omega[i];
     f.pressure_term[i] = p.P[i] / (p.N[i] * p.N[i] * omega);
-    if constexpr (D == 1) f.alpha[i] = extreme_signal_speed(p.v[i][0], 0.0, p.gamma[i], p.cs[i]);
+    if constexpr (Physics::Metric::is_flat) {
+      if constexpr (D == 1) f.alpha[i] = extreme_signal_speed(p.v[i][0], 0.0, p.gamma[i], p.cs[i]);
+    } else {
+      // SPEC.md §3: sqrt(-g_a) P_a / N*_a^2 (and Omega_a), with N* the summed density.
+      const MetricPoint& m = (*f.metric)[i];
+      f.pressure_term[i] *= m.sqrt_minus_g();
+      if constexpr (D == 1) {
+        f.alpha[i] = extreme_coordinate_signal_speed<D>(m, p.v[i], p.gamma[i], p.cs[i], Vec<D>::Ones());
+      }
+    }
+  }
+}
+
+/// The metric source terms of particle a (metric_terms.hpp): + (sqrt(-g)/(2N*)) T d_i g in
+/// dS_i/dt and - (sqrt(-g)/(2N*)) T d_t g in deps^/dt (SPEC.md §3).
+template <class Physics>
+void add_metric_source(const ParticleSet<Physics::D>& p, const MetricPoint& m, std::size_t a,
+                       ForceSums<Physics::D>& sum) {
+  constexpr int D = Physics::D;
+  const double theta = p.gamma[a] / m.alpha;
+  const double w = 1.0 + p.y[a];
+  const auto src = metric_source<D>(m, p.v[a], theta, w, m.sqrt_minus_g() * p.P[a] / p.N[a]);
+  sum.dS += src.template tail<D>();
+  if constexpr (!Physics::Metric::is_static && keeps_time_source<typename Physics::Metric>()) {
+    sum.deps -= src[0];
   }
 }
 
@@ -68,6 +92,7 @@ void compute_derivatives(const ParticleSet<Physics::D>& p, const Nb& nb,
     ForceSums<D> sum;
     nb.for_each_symmetric(
         a, [&](std::size_t b) { force_pair<Physics>(p, factors, diss, self, b, sum); });
+    if constexpr (!Physics::Metric::is_flat) add_metric_source<Physics>(p, (*factors.metric)[a], a, sum);
     if (p.frozen[a]) {
       sum.dS = Vec<D>::Zero();
       sum.deps = 0.0;

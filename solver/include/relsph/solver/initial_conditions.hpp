@@ -30,6 +30,12 @@ struct InitialProfile {
 /// of a smoothed Riemann jump (initial.smoothing, in particle spacings at that resolution).
 InitialProfile make_profile(const Scene& scene, long count = 0);
 
+/// In a curved metric ([metric], metric_profiles.cpp): the scene's profile as the metric's
+/// coordinates see it: N(x) the computing-frame density N* = sqrt(-g) u^t n, v(x) the coordinate
+/// velocity dx/dt, P(x) the pressure (the flat profile mapped through the gauge wave, or the
+/// static lapse's stationary state).
+InitialProfile make_metric_profile(const Scene& scene, const InitialProfile& flat);
+
 /// Places the particles of the scene at resolution `count` (1-D: the particle number; 2-D/3-D:
 /// the lattice count per unit length along x in the first state) and fills x, nu, the h guess,
 /// v, gamma, P, the frozen flags (with their exact N and h), ids and the initial K.

@@ -19,14 +19,15 @@ std::vector<Configuration> configurations_1d_m4();
 std::vector<Configuration> configurations_1d_wendland();
 std::vector<Configuration> configurations_2d();
 std::vector<Configuration> configurations_3d();
+std::vector<Configuration> configurations_gr();
 
 template <class P>
 RunResult run_configuration(const Scene& scene, const RunOptions& options);
 
-template <int D, template <int> class Kernel, class Eos, class Diss, bool GradH>
+template <int D, template <int> class Kernel, class Eos, class Diss, bool GradH, class Metric = Minkowski>
 Configuration configuration() {
-  return {configuration_key(D, Kernel<D>::name, Eos::name, Diss::name, GradH),
-          &run_configuration<Physics<D, Kernel, Eos, Diss, GradH>>};
+  return {configuration_key(D, Kernel<D>::name, Eos::name, Diss::name, GradH, Metric::name),
+          &run_configuration<Physics<D, Kernel, Eos, Diss, GradH, Metric>>};
 }
 
 }  // namespace relsph::solver::detail

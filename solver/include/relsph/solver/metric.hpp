@@ -1,30 +1,184 @@
 #pragma once
-// Metric policies (SPEC.md §3). Flat space is the Minkowski instance of the same code path:
-// its metric terms are constexpr no-ops. A curved metric must provide the source terms
-// (sqrt(-g)/(2 N*)) T^{mu nu} d_i g_{mu nu} and the time-derivative term; until one does, using
-// it is a compile error (see MetricPolicy), never a silent fallback to flat space.
+// Metric policies (SPEC.md §3). A metric is a policy of the physics configuration:
+//   - Minkowski is flat: every metric term is an `if constexpr` branch that compiles away, so the
+//     flat-space code is the special-relativistic code, instruction for instruction;
+//   - a curved metric writes its components g_mu_nu(t, x, y, z) once, as a template over the
+//     scalar type (`components`); evaluated with dual numbers (dual.hpp) at a particle it gives
+//     the 3+1 split (lapse alpha, shift beta^i, spatial metric and its inverse, sqrt(gamma)) and
+//     the derivatives d_lambda g_mu_nu that the source terms need (MetricPoint).
+// A declared metric that does not provide its components does not satisfy MetricPolicy, and a
+// Physics with it does not compile (tests/compile_fail proves it).
+//
+// Units G = c = M = 1, signature (-,+,+,+). Coordinates are those of the metric's own chart; a
+// D-dimensional run uses the first D spatial coordinates, which requires the metric to be
+// symmetric in the others on the run's plane or line (checked by `dimension_allowed`).
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <array>
+#include <cmath>
 #include <concepts>
+#include <numbers>
+#include <string>
+
+#include "relsph/solver/dual.hpp"
 
 namespace relsph::solver {
+
+template <class T>
+using MetricComponents = std::array<std::array<T, 4>, 4>;
 
 struct Minkowski {
   static constexpr const char* name = "minkowski";
   static constexpr bool is_flat = true;
+  static constexpr bool is_static = true;
 };
 
-/// A metric is usable if it is flat, or if it implements the curved-space source terms.
+/// A metric is usable if it is flat, or if it gives its components as a function of the four
+/// coordinates for plain and dual scalars, says whether it depends on time, and which run
+/// dimensions its symmetry allows.
 template <class M>
-concept MetricPolicy = M::is_flat || requires(const M& m, double t, const double* x) {
-  { m.sqrt_minus_g(t, x) } -> std::convertible_to<double>;
-  { m.momentum_source_terms_implemented } -> std::convertible_to<bool>;
+concept MetricPolicy = M::is_flat || requires(const M& m, const Dual4& c, MetricComponents<Dual4>& g,
+                                              int dimension) {
+  { M::is_static } -> std::convertible_to<bool>;
+  { m.components(c, c, c, c, g) };
+  { m.dimension_allowed(dimension) } -> std::convertible_to<bool>;
 };
 
-/// Declared for the fixed-background GR extension; it has no source terms yet, so
-/// `Simulation<..., Schwarzschild>` does not compile (tests/compile_fail checks this).
-struct Schwarzschild {
-  static constexpr const char* name = "schwarzschild";
-  static constexpr bool is_flat = false;
-  double mass = 1.0;
+/// The metric at one event: components, their derivatives and the 3+1 split. Indices: 0 = t,
+/// 1..3 = x, y, z; spatial arrays are indexed 0..2 for x, y, z.
+struct MetricPoint {
+  Eigen::Matrix4d g = Eigen::Matrix4d::Identity();           ///< g_mu_nu
+  std::array<Eigen::Matrix4d, 4> dg{};                        ///< dg[l](m, n) = d_l g_mn
+  std::array<double, 4> dlog_sqrt_minus_g{0.0, 0.0, 0.0, 0.0};  ///< d_l ln sqrt(-g)
+  double alpha = 1.0;                                         ///< lapse
+  Eigen::Vector3d beta = Eigen::Vector3d::Zero();             ///< shift beta^i
+  Eigen::Matrix3d gamma_inv = Eigen::Matrix3d::Identity();    ///< gamma^ij
+  double sqrt_gamma = 1.0;                                    ///< sqrt(det gamma_ij)
+  double sqrt_minus_g() const { return alpha * sqrt_gamma; }
 };
+
+/// Evaluates a curved metric at (t, x) (x: the first D coordinates; the others are 0).
+template <class M, int D>
+MetricPoint metric_at(const M& metric, double t, const Eigen::Matrix<double, D, 1>& x) {
+  std::array<double, 3> xs{0.0, 0.0, 0.0};
+  for (int d = 0; d < D; ++d) xs[static_cast<std::size_t>(d)] = x[d];
+  MetricComponents<Dual4> c;
+  metric.components(Dual4(t, 0), Dual4(xs[0], 1), Dual4(xs[1], 2), Dual4(xs[2], 3), c);
+  MetricPoint m;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      const Dual4& gij = c[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+      m.g(i, j) = gij.v;
+      for (int l = 0; l < 4; ++l) m.dg[static_cast<std::size_t>(l)](i, j) = gij.d[static_cast<std::size_t>(l)];
+    }
+  }
+  const Eigen::Matrix3d gamma = m.g.block<3, 3>(1, 1);
+  m.gamma_inv = gamma.inverse();
+  m.sqrt_gamma = std::sqrt(gamma.determinant());
+  const Eigen::Vector3d beta_lower = m.g.block<3, 1>(1, 0);
+  m.beta = m.gamma_inv * beta_lower;
+  m.alpha = std::sqrt(beta_lower.dot(m.beta) - m.g(0, 0));
+  const Eigen::Matrix4d g_inv = m.g.inverse();
+  for (std::size_t l = 0; l < 4; ++l) m.dlog_sqrt_minus_g[l] = 0.5 * (g_inv.cwiseProduct(m.dg[l])).sum();
+  return m;
+}
+
+/// The "apples with apples" gauge wave (flat spacetime in wavy coordinates):
+/// ds^2 = H (-dt^2 + dx^2) + dy^2 + dz^2, H = 1 - A sin(2 pi (x - t)/d).
+struct GaugeWave {
+  static constexpr const char* name = "gauge_wave";
+  static constexpr bool is_flat = false;
+  static constexpr bool is_static = false;
+  double amplitude = 0.1;   ///< A
+  double wavelength = 1.0;  ///< d
+  static bool dimension_allowed(int) { return true; }
+  template <class T>
+  void components(const T& t, const T& x, const T&, const T&, MetricComponents<T>& g) const {
+    using std::sin;
+    const T H = T(1.0) - T(amplitude) * sin(T(2.0 * std::numbers::pi / wavelength) * (x - t));
+    g = {};
+    g[0][0] = -H;
+    g[1][1] = H;
+    g[2][2] = T(1.0);
+    g[3][3] = T(1.0);
+  }
+};
+
+/// A static lapse and radial factor along x:
+/// ds^2 = -alpha(x)^2 dt^2 + B(x) dx^2 + dy^2 + dz^2,
+/// alpha = 1 + a sin(2 pi x), B = 1 + b cos(2 pi x).
+struct StaticLapse {
+  static constexpr const char* name = "static_lapse";
+  static constexpr bool is_flat = false;
+  static constexpr bool is_static = true;
+  double lapse_amplitude = 0.1;  ///< a
+  double radial_amplitude = 0.2;  ///< b
+  static bool dimension_allowed(int) { return true; }
+  template <class T>
+  void components(const T&, const T& x, const T&, const T&, MetricComponents<T>& g) const {
+    using std::cos;
+    using std::sin;
+    const T k(2.0 * std::numbers::pi);
+    const T alpha = T(1.0) + T(lapse_amplitude) * sin(k * x);
+    g = {};
+    g[0][0] = -(alpha * alpha);
+    g[1][1] = T(1.0) + T(radial_amplitude) * cos(k * x);
+    g[2][2] = T(1.0);
+    g[3][3] = T(1.0);
+  }
+};
+
+/// Kerr (Schwarzschild for spin 0) in horizon-penetrating Cartesian Kerr–Schild coordinates, the
+/// hole at the origin, spin along +z: g = eta + f l l with
+///   r^4 - (R^2 - a^2) r^2 - a^2 z^2 = 0,  f = 2 M r^3 / (r^4 + a^2 z^2),
+///   l = (1, (r x + a y)/(r^2 + a^2), (r y - a x)/(r^2 + a^2), z/r),
+/// so sqrt(-g) = 1 everywhere. Time is Kerr–Schild time (t_KS = t_Schw + 2M ln|r/2M - 1| for
+/// spin 0). A 1-D run lies on the x axis (spin 0 only: frame dragging would move it off the axis);
+/// a 2-D run lies in the equatorial plane.
+struct KerrSchild {
+  static constexpr const char* name = "kerr_schild";
+  static constexpr bool is_flat = false;
+  static constexpr bool is_static = true;
+  double mass = 1.0;
+  double spin = 0.0;  ///< a = J/M, |a| <= M
+  bool dimension_allowed(int dimension) const { return dimension >= 2 || spin == 0.0; }
+  double horizon_radius() const { return mass + std::sqrt(mass * mass - spin * spin); }
+  template <class T>
+  void components(const T&, const T& x, const T& y, const T& z, MetricComponents<T>& g) const {
+    using std::sqrt;
+    const T a(spin);
+    const T a2 = a * a;
+    const T R2 = x * x + y * y + z * z;
+    const T half = T(0.5) * (R2 - a2);
+    const T r2 = half + sqrt(half * half + a2 * z * z);
+    const T r = sqrt(r2);
+    const T f = T(2.0 * mass) * r2 * r / (r2 * r2 + a2 * z * z);
+    const std::array<T, 4> l{T(1.0), (r * x + a * y) / (r2 + a2), (r * y - a * x) / (r2 + a2), z / r};
+    for (std::size_t i = 0; i < 4; ++i) {
+      for (std::size_t j = 0; j < 4; ++j) g[i][j] = f * l[i] * l[j];
+    }
+    g[0][0] = g[0][0] - T(1.0);
+    for (std::size_t i = 1; i < 4; ++i) g[i][i] = g[i][i] + T(1.0);
+  }
+};
+
+/// Declared for the record of what a metric must provide: it has no components, so a Physics
+/// with it does not compile (tests/compile_fail/incomplete_metric.cpp).
+struct IncompleteMetric {
+  static constexpr const char* name = "incomplete";
+  static constexpr bool is_flat = false;
+  static constexpr bool is_static = true;
+};
+
+/// Test hook for the negative control of the gauge wave: a metric whose -(sqrt(-g)/2N*) T d_t g
+/// energy source is dropped (policies may set drop_time_source; none but tests do).
+template <class M>
+constexpr bool keeps_time_source() {
+  if constexpr (requires { M::drop_time_source; }) {
+    return !M::drop_time_source;
+  } else {
+    return true;
+  }
+}
 
 }  // namespace relsph::solver

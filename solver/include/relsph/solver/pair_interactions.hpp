@@ -17,6 +17,8 @@
 
 #include "relsph/solver/dissipation.hpp"
 #include "relsph/solver/kernels.hpp"
+#include "relsph/solver/metric.hpp"
+#include "relsph/solver/metric_terms.hpp"
 #include "relsph/solver/particles.hpp"
 
 namespace relsph::solver {
@@ -48,7 +50,8 @@ struct ForceFactors {
   std::vector<double> alpha;          ///< 1-D: each particle's extreme signal speed
   std::vector<double> hinv;           ///< 1/h
   std::vector<double> grad_norm;      ///< sigma / h^(D+1)
-  std::vector<double> pressure_term;  ///< P / (N^2 Omega)
+  std::vector<double> pressure_term;  ///< sqrt(-g) P / (N^2 Omega) (flat: P / (N^2 Omega))
+  const std::vector<MetricPoint>* metric = nullptr;  ///< curved metric: at every particle
 };
 
 /// What the force loop holds of particle a while it visits a's neighbours.
@@ -116,7 +119,12 @@ inline void force_pair(const ParticleSet<Physics::D>& p, const ForceFactors& f,
   double va_perp2 = 0.0;
   double vb_perp2 = 0.0;
   double vsig = 0.0;
-  if constexpr (D > 1) {
+  if constexpr (D > 1 && !Physics::Metric::is_flat) {
+    const std::vector<MetricPoint>& m = *f.metric;
+    vsig = std::max(
+        extreme_coordinate_signal_speed<D>(m[a.index], a.v, p.gamma[a.index], p.cs[a.index], e),
+        extreme_coordinate_signal_speed<D>(m[b], vb, p.gamma[b], p.cs[b], e));
+  } else if constexpr (D > 1) {
     va_perp2 = (a.v - va_par * e).squaredNorm();
     vb_perp2 = (vb - vb_par * e).squaredNorm();
     vsig = std::max(extreme_signal_speed(va_par, va_perp2, p.gamma[a.index], p.cs[a.index]),
@@ -135,11 +143,17 @@ inline void force_pair(const ParticleSet<Physics::D>& p, const ForceFactors& f,
     const double dw_bar = 0.5 * (dwa + dwb);
     const bool approaching = va_par - vb_par < 0.0;
     // S*_k and eps*_k with gamma*_k = (1 - v_par^2)^(-1/2) = (gamma^-2 + v_perp^2)^(-1/2). In 1-D
-    // gamma* = gamma, so they are the particles' own S and eps.
+    // gamma* = gamma, so they are the particles' own S and eps; in a curved metric the canonical
+    // S_i e^i and eps^ themselves.
     double s_a = 0.0, s_b = 0.0, e_a = 0.0, e_b = 0.0;
     if constexpr (D == 1) {
       s_a = p.S[a.index][0] * e[0];
       s_b = p.S[b][0] * e[0];
+      e_a = p.eps[a.index];
+      e_b = p.eps[b];
+    } else if constexpr (!Physics::Metric::is_flat) {
+      s_a = p.S[a.index].dot(e);
+      s_b = p.S[b].dot(e);
       e_a = p.eps[a.index];
       e_b = p.eps[b];
     } else {

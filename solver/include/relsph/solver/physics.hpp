@@ -14,10 +14,8 @@ template <int Dim, template <int> class KernelT, class EosT, class DissipationT,
 struct Physics {
   static_assert(Dim >= 1 && Dim <= 3, "dimension must be 1, 2 or 3");
   static_assert(MetricPolicy<MetricT>,
-                "this metric does not implement the curved-space source terms (SPEC.md §3)");
-  static_assert(MetricT::is_flat,
-                "only flat space has force terms so far; a curved metric must add its source "
-                "terms to the force loop");
+                "this metric is curved but does not provide its components g_mu_nu(t, x, y, z) "
+                "(MetricPolicy, metric.hpp): no source terms, no curved-space run");
   static constexpr int D = Dim;
   using Kernel = KernelT<Dim>;
   using Eos = EosT;

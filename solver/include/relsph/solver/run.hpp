@@ -50,9 +50,11 @@ RunResult run_scene(const Scene& scene, const RunOptions& options);
 std::vector<std::string> supported_configurations();
 
 namespace detail {
-/// The physics key of a scene: "D=1 kernel=m4 eos=ideal dissipation=switch grad_h=on".
+/// The physics key of a scene: "D=1 kernel=m4 eos=ideal dissipation=switch grad_h=on", with
+/// " metric=NAME" appended for a curved metric.
 std::string configuration_key(int dimension, const std::string& kernel, const std::string& eos,
-                              const std::string& dissipation, bool grad_h);
+                              const std::string& dissipation, bool grad_h,
+                              const std::string& metric = "minkowski");
 }
 
 }  // namespace relsph::solver

@@ -52,6 +52,25 @@ ParticleTable tabulate(const ParticleSet<D>& p) {
   return t;
 }
 
+/// The metric policy object with the scene's [metric] parameters.
+template <class Metric>
+Metric make_metric(const Scene& scene) {
+  Metric m{};
+  if constexpr (std::is_base_of_v<GaugeWave, Metric>) {
+    m.amplitude = scene.metric.amplitude;
+    m.wavelength = scene.metric.wavelength;
+  } else if constexpr (std::is_base_of_v<StaticLapse, Metric>) {
+    m.lapse_amplitude = scene.metric.lapse_amplitude;
+    m.radial_amplitude = scene.metric.radial_amplitude;
+  } else if constexpr (std::is_base_of_v<KerrSchild, Metric>) {
+    m.mass = scene.metric.mass;
+    m.spin = scene.metric.spin;
+  } else {
+    (void)scene;
+  }
+  return m;
+}
+
 inline double relative_drift(double now, double then, double scale) {
   return scale > 0.0 ? std::abs(now - then) / scale : std::abs(now - then);
 }
@@ -78,7 +97,8 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
       if (ec) throw InputError("cannot create output directory '" + staging.string() + "'");
     }
     try {
-      Simulation<Physics> sim(make_eos<typename Physics::Eos>(scene), params, std::move(initial));
+      Simulation<Physics> sim(make_eos<typename Physics::Eos>(scene), params, std::move(initial),
+                              make_metric<typename Physics::Metric>(scene));
       const Totals<D> t0 = sim.totals();
       std::size_t next_snapshot = 0;
       const auto start = std::chrono::steady_clock::now();
@@ -150,7 +170,9 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
             {"admissibility_limited_steps", r.counters.admissibility_limited},
             {"rejected_steps", r.counters.rejected}}},
           {"physics",
-           {{"configuration", configuration_key(D, scene.kernel, scene.eos, scene.dissipation, scene.grad_h)},
+           {{"configuration", configuration_key(D, scene.kernel, scene.eos, scene.dissipation, scene.grad_h,
+                                                scene.metric.type)},
+            {"metric", scene.metric.type},
             {"integrator", scene.integrator},
             {"cfl", scene.cfl},
             {"eta", scene.eta}}}};

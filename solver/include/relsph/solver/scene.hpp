@@ -113,6 +113,20 @@ struct InitialState {
   std::array<double, 3> centre{0.0, 0.0, 0.0};
   // noh: N (rest density of the inflow at t = 0), P, inflow speed v towards the origin
   std::string geometry;  ///< cylindrical (2-D) | spherical (3-D)
+  // stationary (static_lapse metric): rest density rho_ref and u^x = ux at x = 0, P = K n^Gamma
+  double ux = 0.0;
+};
+
+/// The fixed background metric ([metric]; metric.hpp has the line elements). G = c = M = 1.
+struct MetricParams {
+  std::string type = "minkowski";  ///< minkowski | gauge_wave | static_lapse | kerr_schild
+  double amplitude = 0.1;          ///< gauge_wave: A in H = 1 - A sin(2 pi (x - t)/d)
+  double wavelength = 1.0;         ///< gauge_wave: d
+  double lapse_amplitude = 0.1;    ///< static_lapse: a in alpha = 1 + a sin(2 pi x)
+  double radial_amplitude = 0.2;   ///< static_lapse: b in B = 1 + b cos(2 pi x)
+  double mass = 1.0;               ///< kerr_schild: M
+  double spin = 0.0;               ///< kerr_schild: a = J/M, |a| <= M
+  bool flat() const { return type == "minkowski"; }
 };
 
 struct Scene {
@@ -146,6 +160,7 @@ struct Scene {
   ProfileLine line;              ///< where the 1-D profile lives (planar set-ups)
 
   InitialState initial;
+  MetricParams metric;
 
   std::string reference;  ///< [verify] reference type, read by the harness
 

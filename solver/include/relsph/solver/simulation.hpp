@@ -24,6 +24,8 @@
 #include "relsph/solver/geometry.hpp"
 #include "relsph/solver/ghosts.hpp"
 #include "relsph/solver/integrator.hpp"
+#include "relsph/solver/metric.hpp"
+#include "relsph/solver/metric_terms.hpp"
 #include "relsph/solver/neighbours.hpp"
 #include "relsph/solver/particles.hpp"
 #include "relsph/solver/physics.hpp"
@@ -74,14 +76,19 @@ class Simulation {
   using Kernel = typename Physics::Kernel;
   using Eos = typename Physics::Eos;
   using Diss = typename Physics::Dissipation;
+  using Metric = typename Physics::Metric;
   using V = Vec<D>;
+  static constexpr bool curved = !Metric::is_flat;
   static constexpr bool with_omega = Physics::grad_h;
   static constexpr bool with_K = Diss::evolves;
 
   /// `initial` holds the real particles with x, nu, a guess of h, v, gamma, P, frozen, id and
-  /// (switch) K. Frozen particles also carry their exact N, and h consistent with it.
-  Simulation(const Eos& eos, const SolverParams& params, ParticleSet<D> initial)
-      : eos_(eos), params_(params), rk_(make_runge_kutta(params.integrator)), p_(std::move(initial)) {
+  /// (switch) K. Frozen particles also carry their exact N, and h consistent with it. In a curved
+  /// metric v is the coordinate velocity dx^i/dt and N the computing-frame density N*.
+  Simulation(const Eos& eos, const SolverParams& params, ParticleSet<D> initial, Metric metric = Metric{})
+      : eos_(eos), params_(params), rk_(make_runge_kutta(params.integrator)), metric_(metric),
+        p_(std::move(initial)) {
+    if constexpr (curved) factors_.metric = &metric_points_;
     p_.n_real = p_.x.size();
     p_.resize(p_.n_real, with_omega, with_K);
     if constexpr (with_omega) std::fill(p_.omega.begin(), p_.omega.end(), 1.0);
@@ -127,13 +134,14 @@ class Simulation {
     double dt_cap = dt_limit;
     for (int attempt = 0;; ++attempt) {
       bool admissible = true;
+      double stage_fraction = 0.0;  // the stage's time is t + stage_fraction dt
       for (int k = 0; k < rk_.stages && admissible; ++k) {
-        prepare_stage(k == 0);
+        prepare_stage(k == 0, t_ + stage_fraction * dt);
         compute_derivatives<Physics>(p_, nb_, params_.dissipation, factors_, deriv_, params_.threads);
         if (k == 0) {
           if constexpr (with_K) switch_.record_signal_speeds(deriv_.vsig_min, nr);
           const double dt_cfl = courant_dt(p_, deriv_, params_.cfl, params_.threads);
-          const double dt_adm = admissible_dt(p_, deriv_, params_.threads);
+          const double dt_adm = admissible_dt(p_, deriv_, params_.threads, metric_points_or_null());
           dt = std::min({dt_cfl, dt_adm, dt_cap});
           if (dt_adm < dt_cfl && dt_adm < dt_cap) ++counters_.admissibility_limited;
           if (dt < params_.dt_min && dt < dt_limit) {
@@ -146,15 +154,24 @@ class Simulation {
         }
         const double a = rk_.a[static_cast<std::size_t>(k)];
         const double b = rk_.b[static_cast<std::size_t>(k)];
+        stage_fraction = b * (stage_fraction + 1.0);
+        const double t_next = t_ + stage_fraction * dt;
         int outside = 0;
 #pragma omp parallel for schedule(static) num_threads(params_.threads) reduction(+ : outside)
         for (std::size_t i = 0; i < nr; ++i) {
           const V s_euler = p_.S[i] + dt * deriv_.dS[i];
           const double e_euler = p_.eps[i] + dt * deriv_.deps[i];
-          if (e_euler < std::sqrt(1.0 + s_euler.squaredNorm()) * (1.0 - kColdTolerance)) ++outside;
+          if constexpr (!curved) {
+            if (e_euler < std::sqrt(1.0 + s_euler.squaredNorm()) * (1.0 - kColdTolerance)) ++outside;
+          }
           p_.x[i] = a * x0_[i] + b * (p_.x[i] + dt * p_.v[i]);
           p_.S[i] = a * s0_[i] + b * s_euler;
           p_.eps[i] = a * e0_[i] + b * e_euler;
+          if constexpr (curved) {
+            // The admissible set depends on the position through the metric, so convexity does
+            // not carry over from the Euler steps: the combined stage is checked where it lands.
+            if (!p_.frozen[i] && !admissible_at(metric_at<Metric, D>(metric_, t_next, p_.x[i]), p_.S[i], p_.eps[i])) ++outside;
+          }
         }
         if (outside > 0) admissible = false;
       }
@@ -182,7 +199,7 @@ class Simulation {
   void synchronise() {
     wrap_periodic(p_, params_.domain);
     sort_real_particles();
-    prepare_stage(false);
+    prepare_stage(false, t_);
   }
 
   /// The rates of the current state (density, primitives, ghosts and dS/dt, deps/dt brought up to
@@ -191,7 +208,7 @@ class Simulation {
   const Derivatives<D>& evaluate_rates() {
     wrap_periodic(p_, params_.domain);
     sort_real_particles();
-    prepare_stage(false);
+    prepare_stage(false, t_);
     compute_derivatives<Physics>(p_, nb_, params_.dissipation, factors_, deriv_, params_.threads);
     return deriv_;
   }
@@ -202,10 +219,27 @@ class Simulation {
     // Density of the initial positions; frozen particles keep the N they were given.
     const std::vector<double> profile_density(p_.N.begin(), p_.N.begin() + static_cast<long>(p_.n_real));
     prepare_density();
+    update_metric(t_);
     for (std::size_t i = 0; i < p_.n_real; ++i) {
-      const double gamma = p_.gamma[i];
-      const double n = p_.N[i] / gamma;
-      const double n_thermal = params_.thermal_from_profile ? profile_density[i] / gamma : n;
+      // Flat: gamma from the placement, n = N / gamma. Curved: N* = sqrt(-g) Theta n with
+      // Theta = u^t from the coordinate velocity, and gamma holds the Eulerian W = alpha Theta.
+      double gamma = p_.gamma[i];
+      double density_factor = gamma;  // N / n
+      if constexpr (curved) {
+        const MetricPoint& m = metric_points_[i];
+        const double theta = coordinate_lorentz_factor<D>(m, p_.v[i]);
+        if (!std::isfinite(theta)) {
+          std::ostringstream msg;
+          msg << "initial velocity " << p_.v[i].transpose() << " of particle " << p_.id[i] << " at x = "
+              << p_.x[i].transpose() << " is not timelike in the " << Metric::name << " metric";
+          throw InputError(msg.str());
+        }
+        gamma = m.alpha * theta;
+        density_factor = m.sqrt_minus_g() * theta;
+        p_.gamma[i] = gamma;
+      }
+      const double n = p_.N[i] / density_factor;
+      const double n_thermal = params_.thermal_from_profile ? profile_density[i] / density_factor : n;
       const double u = eos_.internal_energy_from_pressure(n_thermal, p_.P[i]);
       p_.P[i] = eos_.pressure(n, u);
       const double y = eos_.enthalpy_excess(n, u);
@@ -214,8 +248,14 @@ class Simulation {
       p_.u[i] = u;
       p_.y[i] = y;
       p_.cs[i] = std::sqrt(eos_.sound_speed_squared(n, u));
-      p_.S[i] = gamma * w * p_.v[i];
-      p_.eps[i] = gamma * w - p_.P[i] / p_.N[i];
+      if constexpr (curved) {
+        const double theta = gamma / metric_points_[i].alpha;
+        p_.S[i] = canonical_momentum<D>(metric_points_[i], p_.v[i], theta, w);
+        p_.eps[i] = p_.S[i].dot(p_.v[i]) + (1.0 + u) / theta;  // SPEC.md §3
+      } else {
+        p_.S[i] = gamma * w * p_.v[i];
+        p_.eps[i] = gamma * w - p_.P[i] / p_.N[i];
+      }
       if (!std::isfinite(p_.eps[i]) || !(p_.P[i] >= 0.0)) {
         std::ostringstream msg;
         msg << "unphysical initial state of particle " << p_.id[i] << " at x = "
@@ -356,7 +396,19 @@ class Simulation {
     reduction(+ : iterations, floors, count)
     for (std::size_t i = 0; i < nr; ++i) {
       if (p_.frozen[i]) continue;
-      const Primitive q = recover(eos_, p_.N[i], p_.S[i].squaredNorm(), p_.eps[i], p_.y[i]);
+      double N = p_.N[i];
+      double S2 = 0.0;
+      double eps = p_.eps[i];
+      if constexpr (curved) {
+        // The flat recovery on the Eulerian variables (metric_terms.hpp).
+        const MetricPoint& m = metric_points_[i];
+        N /= m.sqrt_gamma;
+        S2 = spatial_norm2_upper<D>(m, p_.S[i]);
+        eps = eulerian_energy<D>(m, p_.S[i], eps);
+      } else {
+        S2 = p_.S[i].squaredNorm();
+      }
+      const Primitive q = recover(eos_, N, S2, eps, p_.y[i]);
       iterations += q.iterations;
       ++count;
       if (q.status == RecoveryStatus::Failed) {
@@ -371,7 +423,11 @@ class Simulation {
       p_.P[i] = q.P;
       p_.u[i] = q.u;
       p_.cs[i] = std::sqrt(eos_.sound_speed_squared(q.n, q.u));
-      p_.v[i] = p_.S[i] / (q.gamma * (1.0 + q.y));
+      if constexpr (curved) {
+        p_.v[i] = coordinate_velocity<D>(metric_points_[i], p_.S[i], q.gamma, 1.0 + q.y);
+      } else {
+        p_.v[i] = p_.S[i] / (q.gamma * (1.0 + q.y));
+      }
     }
     counters_.recovery_iterations += iterations;
     counters_.cold_floor += floors;
@@ -382,16 +438,23 @@ class Simulation {
       msg.precision(17);
       msg << "conservative-to-primitive recovery failed for particle " << p_.id[i] << " at x = "
           << p_.x[i].transpose() << " (t = " << t_ << ", step " << steps_ << "): N = " << p_.N[i]
-          << ", S = " << p_.S[i].transpose() << ", eps = " << p_.eps[i]
-          << "; eps is below the cold limit sqrt(1 + S^2) = "
-          << std::sqrt(1.0 + p_.S[i].squaredNorm());
+          << ", S = " << p_.S[i].transpose() << ", eps = " << p_.eps[i];
+      if constexpr (curved) {
+        const MetricPoint& m = metric_points_[i];
+        msg << "; the Eulerian energy (eps + beta.S)/alpha = " << eulerian_energy<D>(m, p_.S[i], p_.eps[i])
+            << " is below the cold limit sqrt(1 + gamma^ij S_i S_j) = "
+            << std::sqrt(1.0 + spatial_norm2_upper<D>(m, p_.S[i])) << " (" << Metric::name << " metric)";
+      } else {
+        msg << "; eps is below the cold limit sqrt(1 + S^2) = " << std::sqrt(1.0 + p_.S[i].squaredNorm());
+      }
       throw NumericalError(msg.str());
     }
     GhostBuilder<D>::copy_from_sources(p_, GhostCopy::State);
   }
 
-  void prepare_stage(bool first_stage) {
+  void prepare_stage(bool first_stage, double stage_time) {
     prepare_density();
+    update_metric(stage_time);
     recover_primitives();
     radius_.resize(p_.size());
     for (std::size_t i = 0; i < p_.size(); ++i) radius_[i] = Kernel::support * p_.h[i];
@@ -405,6 +468,24 @@ class Simulation {
     if constexpr (with_K) {
       if (first_stage) switch_.update(p_, nb_, params_.dissipation, dt_prev_, params_.threads);
     }
+  }
+
+  // The metric at every particle (ghosts included) at the stage's time; nothing in flat space.
+  void update_metric(double stage_time) {
+    if constexpr (curved) {
+      metric_points_.resize(p_.size());
+#pragma omp parallel for schedule(static) num_threads(params_.threads)
+      for (std::size_t i = 0; i < p_.size(); ++i) metric_points_[i] = metric_at<Metric, D>(metric_, stage_time, p_.x[i]);
+    } else {
+      (void)stage_time;
+    }
+  }
+  const std::vector<MetricPoint>* metric_points_or_null() const {
+    return curved ? &metric_points_ : nullptr;
+  }
+  /// In the admissible set at the metric m: (eps + beta.S)/alpha >= sqrt(1 + gamma^ij S_i S_j).
+  static bool admissible_at(const MetricPoint& m, const V& S, double eps) {
+    return eulerian_energy<D>(m, S, eps) >= std::sqrt(1.0 + spatial_norm2_upper<D>(m, S)) * (1.0 - kColdTolerance);
   }
 
   void check_finite() const {
@@ -423,6 +504,8 @@ class Simulation {
   Eos eos_;
   SolverParams params_;
   RungeKutta rk_;
+  [[no_unique_address]] Metric metric_;
+  std::vector<MetricPoint> metric_points_;  ///< curved metric: at every particle, this stage
   ParticleSet<D> p_;
   Neighbours<D> nb_;
   GhostBuilder<D> ghosts_;

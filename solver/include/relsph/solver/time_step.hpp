@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "relsph/solver/forces.hpp"
+#include "relsph/solver/metric_terms.hpp"
 #include "relsph/solver/particles.hpp"
 
 namespace relsph::solver {
@@ -33,22 +34,39 @@ double courant_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv, double c
 // Largest tau with eps + tau deps - sqrt(1 + |S + tau dS|^2) >= kappa (eps - sqrt(1 + S^2)),
 // kappa = 1/2: squaring gives a tau^2 + b tau + c = 0 with c > 0, whose smallest positive root
 // is 2c / (-b + sqrt(b^2 - 4ac)); beyond eps + tau deps = kappa-level, the energy is spent.
+// In a curved metric (metric != nullptr) the same on the Eulerian variables at the particle's
+// present position, (eps + beta.S)/alpha and |S|^2 = gamma^ij S_i S_j (metric_terms.hpp): the set
+// is convex there, but it moves with the particle, so the stages are also checked where they
+// land (simulation.hpp).
 template <int D>
-double admissible_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv, int threads) {
+double admissible_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv, int threads,
+                     const std::vector<MetricPoint>* metric = nullptr) {
   constexpr double kappa = 0.5;
   double dt = std::numeric_limits<double>::infinity();
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(min : dt)
   for (std::size_t i = 0; i < p.n_real; ++i) {
     if (p.frozen[i]) continue;
-    const double eps = p.eps[i];
-    const double deps = deriv.deps[i];
-    const double s2 = p.S[i].squaredNorm();
+    double eps = p.eps[i];
+    double deps = deriv.deps[i];
+    double s2 = 0.0;
+    double sds = 0.0;
+    double ds2 = 0.0;
+    if (metric != nullptr) {
+      const MetricPoint& m = (*metric)[i];
+      eps = eulerian_energy<D>(m, p.S[i], eps);
+      deps = eulerian_energy<D>(m, deriv.dS[i], deps);
+      s2 = spatial_norm2_upper<D>(m, p.S[i]);
+      sds = spatial_dot_upper<D>(m, p.S[i], deriv.dS[i]);
+      ds2 = spatial_norm2_upper<D>(m, deriv.dS[i]);
+    } else {
+      s2 = p.S[i].squaredNorm();
+      sds = p.S[i].dot(deriv.dS[i]);
+      ds2 = deriv.dS[i].squaredNorm();
+    }
     const double cold = std::sqrt(1.0 + s2);
     const double excess = eps - cold;
     if (!(excess > 0.0)) continue;  // at the cold limit already: nothing to protect
     const double a0 = eps - kappa * excess;
-    const double sds = p.S[i].dot(deriv.dS[i]);
-    const double ds2 = deriv.dS[i].squaredNorm();
     const double qa = deps * deps - ds2;
     const double qb = 2.0 * (a0 * deps - sds);
     const double qc = (1.0 - kappa) * excess * (a0 + cold);

@@ -1,0 +1,16 @@
+// Configurations on a fixed curved background (metric.hpp): 1-D planar metrics and Kerr–Schild.
+#include "relsph/solver/instances.hpp"
+#include "relsph/solver/run_impl.hpp"
+
+namespace relsph::solver::detail {
+
+std::vector<Configuration> configurations_gr() {
+  return {
+      configuration<1, CubicSpline, IdealGasEos, SwitchedDissipation, true, GaugeWave>(),
+      configuration<1, CubicSpline, IdealGasEos, NoDissipation, true, GaugeWave>(),
+      configuration<1, CubicSpline, IdealGasEos, SwitchedDissipation, true, StaticLapse>(),
+      configuration<1, CubicSpline, IdealGasEos, NoDissipation, true, StaticLapse>(),
+  };
+}
+
+}  // namespace relsph::solver::detail
