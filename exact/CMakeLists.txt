@@ -1,9 +1,14 @@
 # relsph_exact: exact reference solutions. Depends on GSL only; never on the solver.
 add_library(relsph_exact
   src/advection.cpp
+  src/bound_orbit.cpp
+  src/circular_orbit.cpp
   src/eos.cpp
+  src/geodesic.cpp
   src/gsl_tools.cpp
+  src/kerr_schild.cpp
   src/noh.cpp
+  src/radial_infall.cpp
   src/simple_wave.cpp
   src/sr_riemann.cpp
   src/vortex.cpp

@@ -3,8 +3,13 @@ include(GoogleTest)
 # Unit tests (label `unit`, seconds): one executable per library, one file per header tested.
 add_executable(relsph_exact_tests
   unit/exact/test_advection.cpp
+  unit/exact/test_bound_orbit.cpp
+  unit/exact/test_circular_orbit.cpp
   unit/exact/test_eos.cpp
+  unit/exact/test_geodesic.cpp
+  unit/exact/test_kerr_schild.cpp
   unit/exact/test_noh.cpp
+  unit/exact/test_radial_infall.cpp
   unit/exact/test_oracle.cpp
   unit/exact/test_simple_wave.cpp
   unit/exact/test_sr_riemann.cpp
