@@ -7,6 +7,7 @@ add_library(relsph_exact
   src/geodesic.cpp
   src/gsl_tools.cpp
   src/kerr_schild.cpp
+  src/michel.cpp
   src/noh.cpp
   src/radial_infall.cpp
   src/simple_wave.cpp
