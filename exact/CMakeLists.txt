@@ -9,6 +9,7 @@ add_library(relsph_exact
   src/kerr_schild.cpp
   src/michel.cpp
   src/noh.cpp
+  src/periodic_lapse.cpp
   src/radial_infall.cpp
   src/simple_wave.cpp
   src/sr_riemann.cpp

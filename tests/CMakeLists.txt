@@ -10,6 +10,7 @@ add_executable(relsph_exact_tests
   unit/exact/test_kerr_schild.cpp
   unit/exact/test_michel.cpp
   unit/exact/test_noh.cpp
+  unit/exact/test_periodic_lapse.cpp
   unit/exact/test_radial_infall.cpp
   unit/exact/test_oracle.cpp
   unit/exact/test_simple_wave.cpp
