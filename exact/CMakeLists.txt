@@ -4,6 +4,7 @@ add_library(relsph_exact
   src/bound_orbit.cpp
   src/circular_orbit.cpp
   src/eos.cpp
+  src/gauge_wave.cpp
   src/geodesic.cpp
   src/gsl_tools.cpp
   src/kerr_schild.cpp

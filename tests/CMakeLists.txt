@@ -6,6 +6,7 @@ add_executable(relsph_exact_tests
   unit/exact/test_bound_orbit.cpp
   unit/exact/test_circular_orbit.cpp
   unit/exact/test_eos.cpp
+  unit/exact/test_gauge_wave.cpp
   unit/exact/test_geodesic.cpp
   unit/exact/test_kerr_schild.cpp
   unit/exact/test_michel.cpp
