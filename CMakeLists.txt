@@ -15,6 +15,12 @@ option(RELSPH_BUILD_BENCHMARKS "Build the Google Benchmark executable" ON)
 option(RELSPH_WITH_OPENMP "Parallelise particle loops with OpenMP" ON)
 option(RELSPH_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
+# Installation directories (CMAKE_INSTALL_INCLUDEDIR, ...) before any target uses them.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+# Scenes, baselines and report scripts of an installed relsph (app/data_dir.hpp).
+set(RELSPH_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/relsph)
+
 # Warnings are errors-to-be: the tree is kept warning-free with these flags.
 add_library(relsph_warnings INTERFACE)
 target_compile_options(relsph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
@@ -63,13 +69,18 @@ if(RELSPH_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# Installation: other codes can use the exact solutions with find_package(relsph).
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
-install(TARGETS relsph_exact relsph_warnings EXPORT relsphTargets
+# Installation: other codes can use the exact solutions with find_package(relsph) (only
+# relsph::exact is exported; the warning flags stay private to this build).
+install(TARGETS relsph_exact EXPORT relsphTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY exact/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The relsph executable with what `relsph verify` and the reports read, laid out as in the
+# source tree under <prefix>/share/relsph.
+install(TARGETS relsph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY verification/scenes verification/stress DESTINATION ${RELSPH_INSTALL_DATADIR}/verification)
+install(FILES verification/baseline.json DESTINATION ${RELSPH_INSTALL_DATADIR}/verification)
+install(PROGRAMS reports/make_report.py reports/plot_exact.py DESTINATION ${RELSPH_INSTALL_DATADIR}/reports)
 install(EXPORT relsphTargets NAMESPACE relsph:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/relsph)
 configure_package_config_file(cmake/relsphConfig.cmake.in
                               ${CMAKE_CURRENT_BINARY_DIR}/relsphConfig.cmake

@@ -1,5 +1,6 @@
 add_executable(relsph
   cli_support.cpp
+  data_dir.cpp
   exact_command.cpp
   main.cpp
   run_command.cpp
@@ -8,5 +9,14 @@ target_link_libraries(relsph PRIVATE relsph::exact relsph::solver relsph::verifi
                                      relsph_warnings)
 # The executable sits at the top of the build tree: build/release/relsph.
 set_target_properties(relsph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Where the data are (data_dir.hpp): the source tree for this build-tree binary, else the share
+# directory relative to the installed executable (an absolute one if either directory is).
+if(IS_ABSOLUTE "${CMAKE_INSTALL_BINDIR}" OR IS_ABSOLUTE "${RELSPH_INSTALL_DATADIR}")
+  set(relsph_installed_data "${CMAKE_INSTALL_FULL_DATADIR}/relsph")
+else()
+  file(RELATIVE_PATH relsph_installed_data "/${CMAKE_INSTALL_BINDIR}" "/${RELSPH_INSTALL_DATADIR}")
+endif()
 target_compile_definitions(relsph PRIVATE RELSPH_PYTHON="${Python3_EXECUTABLE}"
-                                          RELSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                                          RELSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                          RELSPH_BUILD_DIR="${PROJECT_BINARY_DIR}"
+                                          RELSPH_INSTALLED_DATA_DIR="${relsph_installed_data}")

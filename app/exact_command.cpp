@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "data_dir.hpp"
 #include "relsph/exact/advection.hpp"
 #include "relsph/exact/error.hpp"
 #include "relsph/exact/simple_wave.hpp"
@@ -412,8 +413,9 @@ void run_problems(const ProblemsOptions& o) {
   write_json((fs::path(o.out) / "index.json").string(), index);
   std::cout << "relsph: wrote " << index.size() << " exact solutions to " << o.out << std::endl;
   if (o.plot) {
-    const std::string cmd = std::string("\"") + RELSPH_PYTHON + "\" \"" + RELSPH_SOURCE_DIR +
-                            "/reports/plot_exact.py\" \"" + o.out + "\"";
+    const std::string cmd = std::string("\"") + RELSPH_PYTHON + "\" \"" +
+                            (find_data_dir() / "reports/plot_exact.py").string() + "\" \"" + o.out +
+                            "\"";
     if (std::system(cmd.c_str()) != 0) throw UsageError("plotting failed: " + cmd);
   }
 }

@@ -1,18 +1,21 @@
 // relsph verify [--suite all|standard|stress] [--tier quick|full] [--scenes a,b,...] [--jobs J]
-//               [--report DIR] [--force] [--bless]
+//               [--report DIR] [--force] [--bless] [--data-dir DIR]
 // The standard suite is the seven benchmark scenes (verification/scenes); the stress suite the
 // stability cases (verification/stress), judged at their quick resolution unless asked for
 // with --suite stress --tier full. "all" runs both: the report of the stress suite goes to
-// DIR/stress.
+// DIR/stress. Scenes, baselines and the report script come from the data directory
+// (data_dir.hpp: --data-dir, the source tree of a build-tree binary, or <prefix>/share/relsph).
 #include "verify_command.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
 
 #include "cli_support.hpp"
+#include "data_dir.hpp"
 #include "relsph/solver/errors.hpp"
 #include "relsph/verification/harness.hpp"
 
@@ -20,14 +23,12 @@ namespace relsph::app {
 
 void register_verify_command(CLI::App& parent, int& exit_status) {
   auto o = std::make_shared<verification::HarnessOptions>();
-  o->scene_dir = std::string(RELSPH_SOURCE_DIR) + "/verification/scenes";
-  o->baseline = std::string(RELSPH_SOURCE_DIR) + "/verification/baseline.json";
   o->python = RELSPH_PYTHON;
-  o->report_script = std::string(RELSPH_SOURCE_DIR) + "/reports/make_report.py";
   auto suite = std::make_shared<std::string>("all");
   auto scenes = std::make_shared<std::string>();
   auto scene_dir = std::make_shared<std::string>();
   auto baseline = std::make_shared<std::string>();
+  auto data_dir = std::make_shared<std::string>();
   CLI::App* cmd = parent.add_subcommand("verify", "run the verification suite and write its report");
   cmd->add_option("--tier", o->tier, "quick (short ladders, CI) or full (>= 4 resolutions)")
       ->check(CLI::IsMember({"quick", "full"}))
@@ -41,9 +42,14 @@ void register_verify_command(CLI::App& parent, int& exit_status) {
       cmd->add_option("--report", o->report_dir, "report directory (stress suite: DIR/stress with --suite all, "
                                                  "report/stress with --suite stress)")
           ->capture_default_str();
-  cmd->add_option("--scene-dir", *scene_dir, "directory of scene files (default: verification/scenes)");
+  cmd->add_option("--data-dir", *data_dir,
+                  "scenes, baselines and report scripts, laid out as the source tree (default: the "
+                  "source tree of a build-tree binary, else <prefix>/share/relsph)");
+  cmd->add_option("--scene-dir", *scene_dir,
+                  "directory of scene files (default: DATA/verification/scenes)");
   cmd->add_option("--baseline", *baseline,
-                  "regression baseline (default: verification/baseline.json, verification/stress/baseline.json)");
+                  "regression baseline (default: DATA/verification/baseline.json, "
+                  "DATA/verification/stress/baseline.json)");
   cmd->add_flag("--force", o->force, "rerun even where a cached run matches");
   cmd->add_flag("--bless", o->bless,
                 "write the regression baseline from this run (with --suite all: the standard suite's only)");
@@ -51,16 +57,24 @@ void register_verify_command(CLI::App& parent, int& exit_status) {
   cmd->add_flag("!--no-progress", o->progress, "no progress line");
   auto scaling = std::make_shared<bool>(true);
   cmd->add_flag("!--no-scaling", *scaling, "full tier: skip the cost-against-particle-number runs");
-  cmd->callback([o, suite, scenes, scene_dir, baseline, scaling, report_option, &exit_status] {
+  cmd->callback([o, suite, scenes, scene_dir, baseline, data_dir, scaling, report_option,
+                 &exit_status] {
     if (o->jobs < 0) throw UsageError("--jobs: must be >= 1");
     o->scenes.clear();
     std::stringstream ss(*scenes);
     for (std::string item; std::getline(ss, item, ',');) {
       if (!item.empty()) o->scenes.push_back(item);
     }
-    const std::string source = RELSPH_SOURCE_DIR;
     const bool custom = !scene_dir->empty();
     if (custom && *suite == "all") *suite = "standard";  // --scene-dir names one suite
+    // Looked up only when a default is needed (--scene-dir, --baseline and --no-report need none).
+    const bool need_data =
+        !custom || baseline->empty() || o->report || *suite != "standard" || !data_dir->empty();
+    const std::filesystem::path data =
+        need_data ? find_data_dir(*data_dir) : std::filesystem::path();
+    o->scene_dir = data / "verification/scenes";
+    o->baseline = data / "verification/baseline.json";
+    if (o->report) o->report_script = data / "reports/make_report.py";
     if (!o->scenes.empty() && *suite == "all") {
       throw UsageError("--scenes: name the suite the scenes belong to (--suite standard or --suite stress)");
     }
@@ -74,8 +88,8 @@ void register_verify_command(CLI::App& parent, int& exit_status) {
     verification::HarnessOptions standard = *o;
     if (*scaling && o->tier == "full") standard.scaling_scenes = {"shocktube_mild", "sine_advection_2d", "shocktube_mild_3d"};
     verification::HarnessOptions stress = *o;
-    stress.scene_dir = source + "/verification/stress";
-    stress.baseline = source + "/verification/stress/baseline.json";
+    stress.scene_dir = data / "verification/stress";
+    stress.baseline = data / "verification/stress/baseline.json";
     stress.scaling_scenes.clear();
     if (*suite == "all") {
       stress.tier = "quick";

@@ -78,3 +78,31 @@ add_test(NAME verify.report
          COMMAND relsph verify --suite standard --tier quick --scenes simple_wave --jobs 2 --no-progress
                  --report ${PROJECT_BINARY_DIR}/verification/report_check)
 set_tests_properties(verify.report PROPERTIES LABELS verification TIMEOUT 600)
+
+# Installation (label unit, seconds): `cmake --install` of this build tree into a temporary
+# prefix (fixture install.setup, removed by install.cleanup), then from outside the source tree
+# a project using find_package(relsph) (tests/consumer), and the installed `relsph verify` and its
+# report.
+string(MD5 relsph_tree_hash "${PROJECT_BINARY_DIR}")
+string(SUBSTRING "${relsph_tree_hash}" 0 12 relsph_tree_hash)
+if(DEFINED ENV{TMPDIR} AND IS_DIRECTORY "$ENV{TMPDIR}")
+  set(relsph_install_root "$ENV{TMPDIR}/relsph-install-test-${relsph_tree_hash}")
+else()
+  set(relsph_install_root "/tmp/relsph-install-test-${relsph_tree_hash}")
+endif()
+add_test(NAME install.setup
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DROOT=${relsph_install_root}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/setup.cmake)
+add_test(NAME install.cleanup COMMAND ${CMAKE_COMMAND} -E rm -rf ${relsph_install_root})
+set_tests_properties(install.setup PROPERTIES FIXTURES_SETUP relsph_install LABELS unit TIMEOUT 300)
+set_tests_properties(install.cleanup PROPERTIES FIXTURES_CLEANUP relsph_install LABELS unit)
+add_test(NAME install.consumer
+         COMMAND ${CMAKE_COMMAND} -DROOT=${relsph_install_root} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 "-DGENERATOR=${CMAKE_GENERATOR}" -DCXX=${CMAKE_CXX_COMPILER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.cmake)
+add_test(NAME install.verify
+         COMMAND ${CMAKE_COMMAND} -DROOT=${relsph_install_root} -DBINDIR=${CMAKE_INSTALL_BINDIR}
+                 -DDATADIR=${RELSPH_INSTALL_DATADIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/verify.cmake)
+set_tests_properties(install.consumer install.verify PROPERTIES
+                     FIXTURES_REQUIRED relsph_install LABELS unit TIMEOUT 300)
+
