@@ -41,11 +41,11 @@ if(RELSPH_WITH_OPENMP)
 endif()
 
 # The report scripts need Debian's interpreter (with matplotlib, numpy, h5py), not whatever
-# python3 is first on PATH.
+# python3 is first on PATH; the Python module (python/) is built for the same interpreter.
 set(Python3_ROOT_DIR /usr)
 set(Python3_FIND_STRATEGY LOCATION)
 set(Python3_FIND_VIRTUALENV STANDARD)
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(Python3 REQUIRED COMPONENTS Interpreter OPTIONAL_COMPONENTS Development.Module)
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import matplotlib, numpy, h5py"
                 RESULT_VARIABLE relsph_python_ok OUTPUT_QUIET ERROR_QUIET)
 if(NOT relsph_python_ok EQUAL 0)
@@ -58,6 +58,7 @@ add_subdirectory(exact)
 add_subdirectory(solver)
 add_subdirectory(verification)
 add_subdirectory(app)
+add_subdirectory(python)
 
 if(RELSPH_BUILD_TESTS)
   enable_testing()

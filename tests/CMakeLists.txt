@@ -81,8 +81,8 @@ set_tests_properties(verify.report PROPERTIES LABELS verification TIMEOUT 600)
 
 # Installation (label unit, seconds): `cmake --install` of this build tree into a temporary
 # prefix (fixture install.setup, removed by install.cleanup), then from outside the source tree
-# a project using find_package(relsph) (tests/consumer), and the installed `relsph verify` and its
-# report.
+# a project using find_package(relsph) (tests/consumer), the installed `relsph verify` and its
+# report, and the installed Python module.
 string(MD5 relsph_tree_hash "${PROJECT_BINARY_DIR}")
 string(SUBSTRING "${relsph_tree_hash}" 0 12 relsph_tree_hash)
 if(DEFINED ENV{TMPDIR} AND IS_DIRECTORY "$ENV{TMPDIR}")
@@ -106,3 +106,28 @@ add_test(NAME install.verify
 set_tests_properties(install.consumer install.verify PROPERTIES
                      FIXTURES_REQUIRED relsph_install LABELS unit TIMEOUT 300)
 
+# The Python module relsph_exact (python/): pytest against the CLI and closed forms, with the
+# module of this build tree; and the installed module from the prefix's site-packages.
+if(TARGET relsph_exact_python)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest"
+                  RESULT_VARIABLE relsph_pytest_missing OUTPUT_QUIET ERROR_QUIET)
+  if(relsph_pytest_missing)
+    message(STATUS "relsph: ${Python3_EXECUTABLE} has no pytest: the Python tests are not "
+                   "registered (apt-get install python3-pytest, as tools/setup.sh does)")
+  else()
+    add_test(NAME python.relsph_exact
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.relsph_exact PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RELSPH_CLI=$<TARGET_FILE:relsph>;PYTHONDONTWRITEBYTECODE=1")
+  endif()
+  if(IS_ABSOLUTE "${RELSPH_PYTHON_INSTALL_DIR}")
+    set(relsph_installed_site "${RELSPH_PYTHON_INSTALL_DIR}")
+  else()
+    set(relsph_installed_site "${relsph_install_root}/prefix/${RELSPH_PYTHON_INSTALL_DIR}")
+  endif()
+  add_test(NAME install.python
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/install/python_installed.py
+                   ${relsph_installed_site})
+  set_tests_properties(install.python PROPERTIES FIXTURES_REQUIRED relsph_install LABELS unit
+                       TIMEOUT 60 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+endif()

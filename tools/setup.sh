@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libgsl-dev libhdf5-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev
   python3-matplotlib python3-numpy python3-h5py
+  python3-dev pybind11-dev python3-pybind11 python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do
