@@ -3,6 +3,7 @@ add_library(relsph_verification
   src/harness.cpp
   src/norms.cpp
   src/profiles.cpp
+  src/metric_reference.cpp
   src/point_reference.cpp
   src/reference.cpp
   src/verify_spec.cpp)

@@ -298,6 +298,7 @@ class SimpleWaveReference final : public Reference {
 std::unique_ptr<Reference> make_exact_reference(const solver::Scene& scene) {
   const std::string& ref = scene.reference;
   const std::string& type = scene.initial.type;
+  if (!scene.metric.flat()) return make_metric_reference(scene);
   const auto mismatch = [&] {
     return solver::InputError(scene.file.string() + ": key 'verify.reference' = '" + ref +
                               "' does not fit initial.type = '" + type + "'");

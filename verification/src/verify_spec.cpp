@@ -28,9 +28,11 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
   if (!v) throw solver::InputError(origin + ": the scene has no [verify] block");
   VerifySpec s;
   s.reference = (*v)["reference"].value_or(std::string());
-  const std::vector<std::string> refs{"riemann", "advection", "wall_shock", "simple_wave", "self", "vortex", "noh"};
+  const std::vector<std::string> refs{"riemann", "advection",  "wall_shock",     "simple_wave", "self",
+                                      "vortex",  "noh",        "gauge_wave", "periodic_lapse"};
   if (std::find(refs.begin(), refs.end(), s.reference) == refs.end()) {
-    fail("reference", "'" + s.reference + "' is not one of riemann, advection, wall_shock, simple_wave, self, vortex, noh");
+    fail("reference", "'" + s.reference + "' is not one of riemann, advection, wall_shock, simple_wave, self, vortex, noh, "
+                            "gauge_wave, periodic_lapse");
   }
   if (const toml::array* f = (*v)["fields"].as_array()) {
     for (const auto& e : *f) s.fields.push_back(std::string(e.value<std::string>().value()));

@@ -33,6 +33,11 @@ class Reference {
 /// refused (InputError naming the scene and key).
 std::unique_ptr<Reference> make_exact_reference(const solver::Scene& scene);
 
+/// The exact reference of a scene on a curved background (metric_reference.cpp): gauge_wave
+/// (a Minkowski advection profile in gauge-wave coordinates) or periodic_lapse (the hydrostatic or
+/// stationary state of the static lapse). Its W is N*/n, so W rho is the computing-frame N*.
+std::unique_ptr<Reference> make_metric_reference(const solver::Scene& scene);
+
 /// A genuinely multi-dimensional exact solution, evaluated at a point of the box.
 struct PointSample {
   double rho = 0.0;  ///< rest-frame density
