@@ -144,18 +144,26 @@ def convergence_figure(name, scene, out):
     if len(runs) < 2:
         return None
     res = np.array([r["particles"] for r in runs], dtype=float)
+    trajectory = scene.get("trajectory_reference", False)
+    fields = [f for f in scene.get("fields", FIELDS) if all(f in r["L1"] for r in runs)]
+    if not fields:
+        return None
     fig, ax = plt.subplots(figsize=(6.5, 4.8))
-    for field, marker in zip(FIELDS, "osd^"):
+    for field, marker in zip(fields, "osd^v"):
         err = np.array([r["L1"][field] for r in runs])
         if np.any(err <= 0):
             continue
         order = scene["order"].get(field)
-        label = f"L1({field})" + (f", order {order:.2f}" if order is not None else "")
+        label = (f"|{field} - exact|" if trajectory else f"L1({field})") + (f", order {order:.2f}" if order is not None else "")
         ax.loglog(res, err, marker + "-", label=label)
-    err_n = np.array([r["L1"]["n"] for r in runs])
-    for p, ls in ((1, ":"), (2, "--")):
-        ax.loglog(res, err_n[0] * (res / res[0]) ** (-p), "k" + ls, lw=0.8, label=f"slope -{p}")
-    ax.set_xlabel("particles" if scene.get("dimension", 1) == 1 else "resolution (lattice rows per unit length)")
+    first = "n" if "n" in fields else fields[0]
+    err_first = np.array([r["L1"][first] for r in runs])
+    for p, ls in (((2, ":"), (3, "--")) if trajectory else ((1, ":"), (2, "--"))):
+        ax.loglog(res, err_first[0] * (res / res[0]) ** (-p), "k" + ls, lw=0.8, label=f"slope -{p}")
+    if trajectory:
+        ax.set_xlabel("resolution R (step time.dt / R)")
+    else:
+        ax.set_xlabel("particles" if scene.get("dimension", 1) == 1 else "resolution (lattice rows per unit length)")
     ax.set_ylabel("L1 error")
     ax.set_title(f"{name}: convergence ({scene['tier']} tier)", fontsize=10)
     ax.legend(fontsize=7)
@@ -171,7 +179,7 @@ def work_precision_figure(metrics, out):
     fig, ax = plt.subplots(figsize=(7.5, 5.2))
     for name, scene in metrics["scenes"].items():
         runs = measured_runs(scene)
-        if not runs:
+        if not runs or scene.get("trajectory_reference") or not all("n" in r["L1"] for r in runs):
             continue
         t = [max(r["wall_seconds"], 1e-3) for r in runs]
         e = [r["L1"]["n"] for r in runs]
@@ -375,8 +383,11 @@ def main(root: Path) -> None:
     out.mkdir(exist_ok=True)
     figures = {}
     for name, scene in metrics["scenes"].items():
-        profiles = point_figures(name, scene, root, out) if scene.get("point_reference") else [
-            profile_figure(name, scene, root, out)]
+        if scene.get("trajectory_reference"):
+            profiles = []  # one test particle: its error against the dt ladder is the figure
+        else:
+            profiles = point_figures(name, scene, root, out) if scene.get("point_reference") else [
+                profile_figure(name, scene, root, out)]
         figures[name] = [p for p in profiles + [convergence_figure(name, scene, out)] if p]
     work_precision_figure(metrics, out)
     scaling_figure(metrics, out)

@@ -5,6 +5,7 @@ add_library(relsph_verification
   src/profiles.cpp
   src/metric_reference.cpp
   src/point_reference.cpp
+  src/trajectory_reference.cpp
   src/reference.cpp
   src/verify_spec.cpp)
 add_library(relsph::verification ALIAS relsph_verification)

@@ -10,6 +10,9 @@ std::vector<Configuration> configurations_gr() {
       configuration<1, CubicSpline, IdealGasEos, NoDissipation, true, GaugeWave>(),
       configuration<1, CubicSpline, IdealGasEos, SwitchedDissipation, true, StaticLapse>(),
       configuration<1, CubicSpline, IdealGasEos, NoDissipation, true, StaticLapse>(),
+      // Test particles (no SPH sums) through the horizon and on orbits in the equatorial plane.
+      configuration<1, CubicSpline, IdealGasEos, NoDissipation, true, KerrSchild>(),
+      configuration<2, CubicSpline, IdealGasEos, NoDissipation, true, KerrSchild>(),
   };
 }
 

@@ -40,7 +40,7 @@ const Schema& scene_schema() {
                       {"perturbation_amplitude", number()},
                       {"perturbation_wavenumber", number()}};
     const Schema fields{{"N", number()}, {"n", number()}, {"v", number()}, {"vt", number()}, {"P", number()},
-                        {"u", number()}, {"eps", number()}};
+                        {"u", number()}, {"eps", number()}, {"x", number()}, {"r", number()}};
     Schema bound = fields;
     bound["particles"] = integer();
     const Schema drift{{"baryons", number()}, {"momentum", number()}, {"energy", number()}};
@@ -69,6 +69,7 @@ const Schema& scene_schema() {
     s["time"] = table({{"integrator", string()},
                        {"cfl", number()},
                        {"t_end", number()},
+                       {"dt", number()},
                        {"snapshots", {Kind::NumberArray, nullptr}},
                        {"max_steps", integer()}});
     s["domain"] = table({{"xmin", number()},
@@ -119,7 +120,9 @@ const Schema& scene_schema() {
                           {"boost", {Kind::NumberArray, nullptr}},
                           {"centre", {Kind::NumberArray, nullptr}},
                           {"geometry", string()},
-                          {"ux", number()}});
+                          {"ux", number()},
+                          {"position", {Kind::NumberArray, nullptr}},
+                          {"velocity", {Kind::NumberArray, nullptr}}});
     s["metric"] = table({{"type", string()},
                          {"amplitude", number()},
                          {"wavelength", number()},
@@ -566,11 +569,16 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
 
   InitialState& in = s.initial;
   in.type = r.choice("initial.type", "", {"riemann", "sine", "square", "wall_inflow", "simple_wave",
-                                           "pulse", "vortex", "noh", "stationary"});
+                                           "pulse", "vortex", "noh", "stationary", "test_particle"});
   require(s.dimension > 1 || (in.type != "vortex" && in.type != "noh"), r, "initial.type",
           "is a 2-D/3-D set-up (physics.dimension = 1)");
   in.particles = r.integer("initial.particles", 0);
-  require(in.particles >= 2, r, "initial.particles", "must be >= 2");
+  // Test particles: the resolution divides time.dt (one particle, no SPH sums).
+  if (in.type == "test_particle") {
+    require(in.particles >= 1, r, "initial.particles", "is the divisor of time.dt for test particles: must be >= 1");
+  } else {
+    require(in.particles >= 2, r, "initial.particles", "must be >= 2");
+  }
   in.placement = r.choice("initial.placement", "equal_nu", {"equal_nu", "uniform", "graded"});
   if (s.dimension > 1) {
     in.lattice = r.choice("initial.lattice", "cubic", {"cubic", "hexagonal", "close_packed"});
@@ -689,6 +697,12 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
     for (double b : in.boost) v2 += b * b;
     require(v2 < 1.0, r, "initial.boost", "the boost speed |V| must be < 1");
     require(s.eos == "ideal", r, "physics.eos", "the vortex is set up for the ideal gas only");
+  } else if (in.type == "test_particle") {
+    vector_key("initial.position", in.position);
+    vector_key("initial.velocity", in.velocity);
+    for (double c : in.velocity) require(std::abs(c) < 1.0, r, "initial.velocity", "components must lie in (-1, 1)");
+    s.dt = r.required_number("time.dt");
+    require(s.dt > 0.0 && std::isfinite(s.dt) && s.dt <= s.t_end, r, "time.dt", "must lie in (0, time.t_end]");
   } else if (in.type == "noh") {
     // Relativistic Noh problem (multid_gr_tests.md §A4): cold gas converging on the origin.
     in.N = r.required_number("initial.N");
@@ -705,6 +719,8 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
   if (in.type == "simple_wave" || in.type == "pulse") {
     require(s.eos == "ideal", r, "physics.eos", "simple waves are set up for the ideal gas only");
   }
+  require(in.type == "test_particle" || !r.find("time.dt"), r, "time.dt",
+          "sets the fixed step of test particles; SPH runs take the Courant step");
   read_metric(s, r);
   s.line = profile_line(s, r);
   if (in.type == "riemann" && !in.waves.empty()) {

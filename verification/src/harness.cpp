@@ -226,7 +226,11 @@ int run_harness(const HarnessOptions& opt) {
     if (spec.fronts.empty() && spec.reference != "self" && !is_point_reference(spec.reference)) {
       // The exact reference is built now too, so that a scene it refuses (e.g. a periodic
       // Riemann problem whose interfaces' waves meet before time.t_end) fails before the runs.
-      (void)make_exact_reference(s);
+      if (is_trajectory_reference(spec.reference)) {
+        (void)make_trajectory_reference(s);
+      } else {
+        (void)make_exact_reference(s);
+      }
     }
     if (!spec.fronts.empty() && spec.reference != "self") {
       const std::unique_ptr<Reference> reference = make_exact_reference(s);
@@ -367,6 +371,7 @@ int run_harness(const HarnessOptions& opt) {
     // Reference: exact, or the finest run (self-convergence).
     std::unique_ptr<Reference> reference;
     std::unique_ptr<PointReference> point;  // genuinely multi-D references (vortex, noh)
+    std::unique_ptr<TrajectoryReference> trajectory;  // test particles (geodesic)
     std::vector<Job*> measured = runs;
     const bool self = spec.reference == "self";
     bool any_failed = false;
@@ -385,6 +390,10 @@ int run_harness(const HarnessOptions& opt) {
       }
       measured.pop_back();
       sj["reference"] = "self-convergence against the finest run (" + std::to_string(runs.back()->particles) + " particles)";
+    } else if (is_trajectory_reference(spec.reference)) {
+      trajectory = make_trajectory_reference(scene);
+      sj["reference"] = trajectory->name();
+      sj["trajectory_reference"] = true;
     } else if (is_point_reference(spec.reference)) {
       point = make_point_reference(scene);
       sj["reference"] = point->name();
@@ -423,9 +432,10 @@ int run_harness(const HarnessOptions& opt) {
       rj["conservation"] = {{"baryons", res.drift_baryons}, {"momentum", res.drift_momentum}, {"energy", res.drift_energy}};
       if (res.summary.contains("counters")) rj["counters"] = res.summary["counters"];
       const bool is_reference_run = self && r == runs.back();
-      if ((reference || point) && !is_reference_run) {
-        const ErrorNorms e = point ? l1_errors_at_points(res.final_state, res.time, *point, no)
-                                   : l1_errors(state, res.time, *reference, no);
+      if ((reference || point || trajectory) && !is_reference_run) {
+        const ErrorNorms e = trajectory ? trajectory_errors(res.final_state, res.time, *trajectory)
+                             : point    ? l1_errors_at_points(res.final_state, res.time, *point, no)
+                                        : l1_errors(state, res.time, *reference, no);
         rj["L1"] = norms_json(e.l1);
         rj["L1_relative"] = norms_json(e.l1_relative);
         rj["particles_measured"] = e.particles_measured;
@@ -438,7 +448,18 @@ int run_harness(const HarnessOptions& opt) {
       }
       if (is_reference_run) rj["reference_run"] = true;
       const std::string stem = scene.name + "_" + std::to_string(r->particles);
-      if (point) {
+      if (trajectory) {
+        rj["dt"] = res.summary.value("dt", 0.0);  // no profile: one particle
+        runs_json.push_back(rj);
+        // The drift of E and L is gated at the finest step of the ladder.
+        if (r != runs.back()) continue;
+        for (const auto& [what, limit] : spec.max_drift) {
+          const double value = what == "momentum" ? res.drift_momentum : res.drift_energy;
+          gate("drift of " + std::string(what == "momentum" ? "L" : "E") + " at dt/" + std::to_string(r->particles),
+               value, limit, value <= limit);
+        }
+        continue;
+      } else if (point) {
         write_point_profile(opt.report_dir / "profiles" / (stem + ".csv"), res.final_state, *point, res.time);
       } else {
         write_profile(opt.report_dir / "profiles" / (stem + ".csv"), state, transverse,

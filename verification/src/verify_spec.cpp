@@ -5,6 +5,7 @@
 
 #include "relsph/solver/errors.hpp"
 #include "relsph/verification/norms.hpp"
+#include "relsph/verification/reference.hpp"
 
 namespace relsph::verification {
 
@@ -29,17 +30,23 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
   VerifySpec s;
   s.reference = (*v)["reference"].value_or(std::string());
   const std::vector<std::string> refs{"riemann", "advection",  "wall_shock",     "simple_wave", "self",
-                                      "vortex",  "noh",        "gauge_wave", "periodic_lapse"};
+                                      "vortex",  "noh",        "gauge_wave", "periodic_lapse", "geodesic"};
   if (std::find(refs.begin(), refs.end(), s.reference) == refs.end()) {
     fail("reference", "'" + s.reference + "' is not one of riemann, advection, wall_shock, simple_wave, self, vortex, noh, "
-                            "gauge_wave, periodic_lapse");
+                            "gauge_wave, periodic_lapse, geodesic");
   }
   if (const toml::array* f = (*v)["fields"].as_array()) {
     for (const auto& e : *f) s.fields.push_back(std::string(e.value<std::string>().value()));
   } else {
     s.fields = all_fields();
   }
+  const bool trajectory = is_trajectory_reference(s.reference);
+  if (trajectory && !(*v)["fields"].as_array()) s.fields = {"x", "r"};
   for (const auto& f : s.fields) {
+    if (trajectory) {
+      if (f != "x" && f != "r") fail("fields", "a trajectory reference measures 'x' (position) and 'r' (radius)");
+      continue;
+    }
     if (std::find(all_fields().begin(), all_fields().end(), f) == all_fields().end() &&
         !(f == "vt" && scene.dimension > 1)) {
       fail("fields", "unknown field '" + f + "' (known: N, n, v, P; vt in 2-D/3-D)");

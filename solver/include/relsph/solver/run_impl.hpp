@@ -13,6 +13,7 @@
 #include "relsph/solver/initial_conditions.hpp"
 #include "relsph/solver/run.hpp"
 #include "relsph/solver/scene_params.hpp"
+#include "relsph/solver/test_particles.hpp"
 
 namespace relsph::solver::detail {
 
@@ -75,9 +76,111 @@ inline double relative_drift(double now, double then, double scale) {
   return scale > 0.0 ? std::abs(now - then) / scale : std::abs(now - then);
 }
 
+/// A test-particle scene (initial.type = test_particle, test_particles.hpp): one cold particle,
+/// no SPH sums, a fixed step time.dt / resolution. Conservation reports the drift of E = -u_t
+/// (as "energy") and of L = x u_y - y u_x (as "momentum", relative to |L|, or absolute if L = 0).
+template <class Physics>
+RunResult run_test_particle(const Scene& scene, const RunOptions& options) {
+  constexpr int D = Physics::D;
+  namespace fs = std::filesystem;
+  using V = Vec<D>;
+  const long count = options.particles > 0 ? options.particles : scene.initial.particles;
+  V x0, v0;
+  for (int d = 0; d < D; ++d) {
+    x0[d] = scene.initial.position[static_cast<std::size_t>(d)];
+    v0[d] = scene.initial.velocity[static_cast<std::size_t>(d)];
+  }
+  TestParticles<D, typename Physics::Metric> tp(make_metric<typename Physics::Metric>(scene), {x0}, {v0},
+                                                scene.integrator);
+  const double E0 = tp.energy(0);
+  const double L0 = tp.angular_momentum(0);
+  const double dt = scene.dt / static_cast<double>(count);
+  const long steps = std::lround(scene.t_end / dt);
+  if (std::abs(static_cast<double>(steps) * dt - scene.t_end) > 1e-9 * scene.t_end) {
+    std::ostringstream msg;
+    msg << scene.origin << ": time.t_end = " << scene.t_end << " is not a whole number of steps of time.dt / "
+        << count << " = " << dt;
+    throw InputError(msg.str());
+  }
+  if (steps > scene.max_steps) {
+    std::ostringstream msg;
+    msg << scene.origin << ": " << steps << " steps exceed time.max_steps = " << scene.max_steps;
+    throw InputError(msg.str());
+  }
+  const auto start = std::chrono::steady_clock::now();
+  for (long k = 0; k < steps; ++k) {
+    tp.step(dt);
+    if (options.progress && k % 1000 == 0) options.progress(tp.time(), tp.steps(), scene.t_end);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  RunResult r;
+  r.scene = scene.name;
+  r.particles = 1;
+  r.resolution = count;
+  r.steps = tp.steps();
+  r.time = tp.time();
+  r.wall_seconds = wall;
+  r.particle_updates_per_second = wall > 0.0 ? static_cast<double>(r.steps) / wall : 0.0;
+  r.drift_energy = relative_drift(tp.energy(0), E0, std::abs(E0));
+  r.drift_momentum = relative_drift(tp.angular_momentum(0), L0, std::abs(L0));
+  ParticleTable& t = r.final_state;
+  t.dimension = D;
+  t.count = 1;
+  for (int d = 0; d < D; ++d) {
+    t.x.push_back(tp.positions()[0][d]);
+    t.v.push_back(tp.velocities()[0][d]);
+    t.S.push_back(tp.momenta()[0][d]);
+  }
+  t.eps = {tp.energies()[0]};
+  t.nu = t.h = t.N = t.n = t.P = t.u = t.K = {0.0};
+  t.frozen = {0};
+  t.id = {0};
+  r.summary = {{"scene", scene.name},
+               {"time", r.time},
+               {"steps", r.steps},
+               {"dt", dt},
+               {"wall_seconds", r.wall_seconds},
+               {"particles", 1},
+               {"resolution", count},
+               {"dimension", D},
+               {"test_particle", true},
+               {"energy", tp.energy(0)},
+               {"angular_momentum", tp.angular_momentum(0)},
+               {"conservation", {{"baryons", 0.0}, {"momentum", r.drift_momentum}, {"energy", r.drift_energy}}},
+               {"conservation_note", "test particle: energy is the relative drift of E = -u_t, momentum that of "
+                                     "L = x u_y - y u_x (absolute if L = 0)"},
+               {"physics", {{"metric", scene.metric.type}, {"integrator", scene.integrator}}}};
+  if (!options.out_dir.empty()) {
+    const fs::path staging = options.out_dir / ".run.partial";
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    fs::create_directories(staging, ec);
+    if (ec) throw InputError("cannot create output directory '" + staging.string() + "'");
+    try {
+      write_particles_hdf5(staging / "final.h5", t, {r.time, r.steps, scene.text, scene.name});
+      std::ofstream out(staging / "summary.json");
+      out << r.summary.dump(2) << '\n';
+      out.close();
+      if (!out) throw InputError("cannot write " + (staging / "summary.json").string());
+      for (const auto& entry : fs::directory_iterator(staging)) {
+        const fs::path dest = options.out_dir / entry.path().filename();
+        fs::remove(dest, ec);
+        fs::rename(entry.path(), dest, ec);
+        if (ec) throw InputError("cannot move output into '" + options.out_dir.string() + "'");
+      }
+      fs::remove_all(staging, ec);
+    } catch (...) {
+      fs::remove_all(staging, ec);
+      throw;
+    }
+  }
+  return r;
+}
+
 template <class Physics>
 RunResult run_configuration(const Scene& scene, const RunOptions& options) {
   constexpr int D = Physics::D;
+  if (scene.initial.type == "test_particle") return run_test_particle<Physics>(scene, options);
   {
     namespace fs = std::filesystem;
     const long count = options.particles > 0 ? options.particles : scene.initial.particles;

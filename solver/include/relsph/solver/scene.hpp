@@ -115,6 +115,10 @@ struct InitialState {
   std::string geometry;  ///< cylindrical (2-D) | spherical (3-D)
   // stationary (static_lapse metric): rest density rho_ref and u^x = ux at x = 0, P = K n^Gamma
   double ux = 0.0;
+  // test_particle: one cold particle (P = 0, no SPH sums) at `position` with coordinate velocity
+  // dx/dt = `velocity` (D components each)
+  std::array<double, 3> position{0.0, 0.0, 0.0};
+  std::array<double, 3> velocity{0.0, 0.0, 0.0};
 };
 
 /// The fixed background metric ([metric]; metric.hpp has the line elements). G = c = M = 1.
@@ -152,6 +156,7 @@ struct Scene {
   std::string integrator = "rk3";
   double cfl = 0.3;
   double t_end = 0.0;
+  double dt = 0.0;  ///< test particles: the fixed step at resolution 1 (resolution R: dt / R)
   std::vector<double> snapshots;
   long max_steps = 10'000'000;
 

@@ -49,6 +49,10 @@ struct ErrorNorms {
 ErrorNorms l1_errors(const solver::ParticleTable& state, double time, const Reference& reference,
                      const NormOptions& options);
 
+/// Test particles: l1["x"] the mean position error |x - x_exact| and l1["r"] the mean radius
+/// error at `time` (trajectory_reference.cpp).
+ErrorNorms trajectory_errors(const solver::ParticleTable& state, double time, const TrajectoryReference& reference);
+
 /// The same against a point reference (2-D/3-D), with point values: N, n, P, and v as the
 /// norm of the vector difference |v_a - v_ref(x_a)|. The region [region_min, region_max] applies
 /// to the distance |x_a| from the origin.

@@ -58,6 +58,20 @@ bool is_point_reference(const std::string& reference);
 /// The point reference of the scene ([verify] reference = vortex or noh).
 std::unique_ptr<PointReference> make_point_reference(const solver::Scene& scene);
 
+/// The exact trajectory of a test particle (trajectory_reference.cpp): test-particle scenes are
+/// measured by the position error at the final time, not by field norms.
+class TrajectoryReference {
+ public:
+  virtual ~TrajectoryReference() = default;
+  virtual std::string name() const = 0;
+  virtual std::array<double, 3> position(double t) const = 0;
+  /// The metric's radius of a point (Boyer–Lindquist r for Kerr–Schild).
+  virtual double radius(const std::array<double, 3>& x) const = 0;
+};
+/// True for "geodesic".
+bool is_trajectory_reference(const std::string& reference);
+std::unique_ptr<TrajectoryReference> make_trajectory_reference(const solver::Scene& scene);
+
 /// A finished run used as the reference of a coarser one: its particle fields interpolated
 /// linearly in x (1-D).
 class SampledRunReference final : public Reference {
