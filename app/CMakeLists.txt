@@ -2,7 +2,9 @@ add_executable(relsph
   cli_support.cpp
   exact_command.cpp
   main.cpp
+  report_command.cpp
   run_command.cpp
+  score_command.cpp
   verify_command.cpp)
 target_link_libraries(relsph PRIVATE relsph::exact relsph::solver relsph::verification CLI11::CLI11 nlohmann_json::nlohmann_json
                                      relsph_warnings)

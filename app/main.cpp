@@ -6,7 +6,9 @@
 #include "cli_support.hpp"
 #include "exact_command.hpp"
 #include "relsph/solver/errors.hpp"
+#include "report_command.hpp"
 #include "run_command.hpp"
+#include "score_command.hpp"
 #include "verify_command.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +19,8 @@ int main(int argc, char** argv) {
   relsph::app::register_run_command(app);
   int exit_status = 0;
   relsph::app::register_verify_command(app, exit_status);
+  relsph::app::register_report_command(app, exit_status);
+  relsph::app::register_score_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -15,6 +15,7 @@
 #include "cli_support.hpp"
 #include "relsph/solver/errors.hpp"
 #include "relsph/verification/harness.hpp"
+#include "relsph/verification/shard.hpp"
 
 namespace relsph::app {
 
@@ -49,10 +50,28 @@ void register_verify_command(CLI::App& parent, int& exit_status) {
                 "write the regression baseline from this run (with --suite all: the standard suite's only)");
   cmd->add_flag("!--no-report", o->report, "skip the figures and report pages");
   cmd->add_flag("!--no-progress", o->progress, "no progress line");
+  auto shard = std::make_shared<std::string>();
+  cmd->add_option(
+      "--shard", *shard,
+      "I/N: run every N-th job of the tier from the I-th (1 <= I <= N) and write DIR/shard.json; "
+      "relsph report --merge combines the shards");
   auto scaling = std::make_shared<bool>(true);
   cmd->add_flag("!--no-scaling", *scaling, "full tier: skip the cost-against-particle-number runs");
-  cmd->callback([o, suite, scenes, scene_dir, baseline, scaling, report_option, &exit_status] {
+  cmd->callback([o, suite, scenes, scene_dir, baseline, scaling, shard, report_option,
+                 &exit_status] {
     if (o->jobs < 0) throw UsageError("--jobs: must be >= 1");
+    if (!shard->empty()) {
+      try {
+        const verification::ShardSpec s = verification::parse_shard(*shard);
+        o->shard_index = s.index;
+        o->shard_count = s.count;
+      } catch (const solver::InputError& e) {
+        throw UsageError(e.what());
+      }
+      if (o->bless)
+        throw UsageError(
+            "--bless: bless from the merged report (relsph report --merge), not from a shard");
+    }
     o->scenes.clear();
     std::stringstream ss(*scenes);
     for (std::string item; std::getline(ss, item, ',');) {
@@ -72,7 +91,8 @@ void register_verify_command(CLI::App& parent, int& exit_status) {
       }
     };
     verification::HarnessOptions standard = *o;
-    if (*scaling && o->tier == "full") standard.scaling_scenes = {"shocktube_mild", "sine_advection_2d", "shocktube_mild_3d"};
+    if (*scaling && o->tier == "full")
+      standard.scaling_scenes = {"shocktube_mild", "sine_advection_2d", "shocktube_mild_3d"};
     verification::HarnessOptions stress = *o;
     stress.scene_dir = source + "/verification/stress";
     stress.baseline = source + "/verification/stress/baseline.json";

@@ -371,6 +371,10 @@ def write_html(metrics, rows, figures, out):
 
 def main(root: Path) -> None:
     metrics = json.loads((root / "metrics.json").read_text())
+    if "external" in metrics:  # relsph score: another code's ladder (score_report.py)
+        import score_report
+        score_report.main(root, metrics)
+        return
     out = root / "figures"
     out.mkdir(exist_ok=True)
     figures = {}

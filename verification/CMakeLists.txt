@@ -5,6 +5,8 @@ add_library(relsph_verification
   src/profiles.cpp
   src/point_reference.cpp
   src/reference.cpp
+  src/score.cpp
+  src/shard.cpp
   src/verify_spec.cpp)
 add_library(relsph::verification ALIAS relsph_verification)
 target_include_directories(relsph_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -12,3 +14,5 @@ target_link_libraries(relsph_verification PUBLIC relsph::exact relsph::solver PR
 target_compile_definitions(relsph_verification PRIVATE RELSPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 find_package(Threads REQUIRED)
 target_link_libraries(relsph_verification PRIVATE Threads::Threads)
+# relsph score reads other codes' HDF5 files.
+target_link_libraries(relsph_verification PRIVATE hdf5::hdf5)

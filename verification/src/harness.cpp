@@ -26,6 +26,7 @@
 #include "relsph/verification/norms.hpp"
 #include "relsph/verification/profiles.hpp"
 #include "relsph/verification/reference.hpp"
+#include "relsph/verification/shard.hpp"
 #include "relsph/verification/verify_spec.hpp"
 
 namespace relsph::verification {
@@ -57,12 +58,6 @@ std::string read_file(const fs::path& p) {
   std::stringstream buf;
   buf << in.rdbuf();
   return buf.str();
-}
-
-
-std::string binary_hash() {
-  static const std::string h = fnv1a_hex(read_file("/proc/self/exe"));
-  return h;
 }
 
 std::string git_revision(const fs::path& dir) {
@@ -196,7 +191,63 @@ json norms_json(const std::map<std::string, double>& m) {
   return j;
 }
 
+// Cost against particle number: one thread, runs alone, a fixed number of steps each, from
+// about 1e3 (1-D) or 1e4 (2-D, 3-D) to 1e6 particles. The first scene's entry becomes
+// metrics "scaling" (1-D), every entry is in "scaling_all".
+json cost_against_particle_number(const HarnessOptions& opt, const std::vector<SceneEntry>& scenes,
+                                  bool terminal) {
+  json all_scaling = json::array();
+  for (const std::string& name : opt.scaling_scenes) {
+    const auto it = std::find_if(scenes.begin(), scenes.end(),
+                                 [&](const SceneEntry& e) { return e.scene.name == name; });
+    if (it == scenes.end()) continue;
+    const int dim = it->scene.dimension;
+    // (resolution, steps): 1-D particle numbers; 2-D/3-D lattice rows per unit length.
+    const std::vector<std::pair<long, long>> ladder =
+        dim == 1   ? std::vector<std::pair<long, long>>{{1000, 400},
+                                                        {10000, 60},
+                                                        {100000, 12},
+                                                        {1000000, 4}}
+        : dim == 2 ? std::vector<std::pair<long, long>>{{128, 8}, {362, 4}, {1024, 2}, {1448, 1}}
+                   : std::vector<std::pair<long, long>>{{32, 6}, {128, 3}, {512, 2}, {2048, 1}};
+    json points = json::array();
+    std::vector<double> n_log;
+    std::vector<double> t_log;
+    for (const auto& [n, steps] : ladder) {
+      if (terminal) std::cerr << "\rscaling: " << name << " at " << n << "..." << std::flush;
+      solver::RunOptions ro;
+      ro.particles = n;
+      ro.threads = 1;
+      ro.step_limit = steps;
+      const solver::RunResult r = solver::run_scene(it->scene, ro);
+      const double per_step = r.wall_seconds / static_cast<double>(r.steps);
+      points.push_back({{"particles", r.particles},
+                        {"resolution", n},
+                        {"steps", r.steps},
+                        {"wall_seconds", r.wall_seconds},
+                        {"seconds_per_step", per_step},
+                        {"particle_updates_per_second", r.particle_updates_per_second}});
+      n_log.push_back(static_cast<double>(r.particles));
+      t_log.push_back(per_step);
+    }
+    if (terminal) std::cerr << "\r\033[K";
+    // Exponent p of seconds per step ∝ N^p (fitted_order returns minus the slope).
+    const json entry{{"scene", name},
+                     {"dimension", dim},
+                     {"threads", 1},
+                     {"points", points},
+                     {"exponent", -fitted_order(n_log, t_log)}};
+    all_scaling.push_back(entry);
+  }
+  return all_scaling;
+}
+
 }  // namespace
+
+std::string binary_hash() {
+  static const std::string h = fnv1a_hex(read_file("/proc/self/exe"));
+  return h;
+}
 
 int run_harness(const HarnessOptions& opt) {
   if (opt.tier != "quick" && opt.tier != "full") {
@@ -262,6 +313,17 @@ int run_harness(const HarnessOptions& opt) {
       jobs.push_back(std::move(job));
     }
   }
+  const std::size_t all_jobs = jobs.size();
+  if (opt.shard_count > 0) {
+    std::vector<std::unique_ptr<Job>> mine;
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      if (in_shard(k, opt.shard_index, opt.shard_count)) mine.push_back(std::move(jobs[k]));
+    }
+    jobs = std::move(mine);
+  }
+  if (opt.merge) {
+    for (const auto& j : jobs) check_merged(*opt.merge, scenes[j->scene].scene.name, j->particles);
+  }
   std::vector<Job*> queue;
   for (auto& j : jobs) queue.push_back(j.get());
   std::sort(queue.begin(), queue.end(), [](const Job* a, const Job* b) { return a->estimated_cost > b->estimated_cost; });
@@ -278,7 +340,16 @@ int run_harness(const HarnessOptions& opt) {
         const solver::Scene& scene = scenes[job.scene].scene;
         job.start = std::chrono::steady_clock::now();
         job.running = true;
-        if (!opt.force && load_cached(job, scene)) {
+        if (opt.merge) {
+          // The shard's result, as it recorded it (a failure keeps its message).
+          const ShardRun& source = opt.merge->runs.at({scene.name, job.particles});
+          job.dir = source.dir;
+          job.cached = source.cached;
+          job.failed = !source.error.empty() || !load_cached(job, scene);
+          job.error = !source.error.empty()
+                          ? source.error
+                          : "the run in " + source.dir.string() + " cannot be read";
+        } else if (!opt.force && load_cached(job, scene)) {
           job.cached = true;
         } else {
           try {
@@ -305,6 +376,19 @@ int run_harness(const HarnessOptions& opt) {
     progress.stop();
   }
   const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  if (opt.shard_count > 0) {
+    std::vector<ShardRun> done;
+    for (const auto& j : jobs) {
+      done.push_back({scenes[j->scene].scene.name, j->particles, j->dir, j->cached,
+                      j->failed ? j->error : ""});
+    }
+    std::map<std::string, std::string> hashes;
+    for (const SceneEntry& e : scenes) hashes[e.scene.name] = fnv1a_hex(e.scene.text);
+    const json scaling =
+        opt.shard_index == 1 ? cost_against_particle_number(opt, scenes, terminal) : json::array();
+    return write_shard_manifest(opt, hashes, all_jobs, done, scaling, total_seconds,
+                                git_revision(opt.scene_dir));
+  }
 
   // ---- evaluation ------------------------------------------------------------------------------
   json baseline = json::object();
@@ -320,6 +404,7 @@ int run_harness(const HarnessOptions& opt) {
   metrics["cores"] = std::thread::hardware_concurrency();
   metrics["jobs"] = workers;
   metrics["wall_seconds"] = total_seconds;
+  metrics["binary"] = binary_hash();
   metrics["scenes"] = json::object();
   bool all_pass = true;
   std::vector<std::string> failures;
@@ -335,6 +420,7 @@ int run_harness(const HarnessOptions& opt) {
     std::sort(runs.begin(), runs.end(), [](const Job* a, const Job* b) { return a->particles < b->particles; });
     json sj;
     sj["description"] = scene.description;
+    sj["scene_hash"] = fnv1a_hex(scene.text);
     sj["source"] = scene.source;
     sj["tier"] = opt.tier;
     sj["fields"] = spec.fields;
@@ -588,44 +674,13 @@ int run_harness(const HarnessOptions& opt) {
     all_pass = all_pass && sj["pass"].get<bool>();
     metrics["scenes"][scene.name] = sj;
   }
-  // Cost against particle number: one thread, runs alone, a fixed number of steps each, from
-  // about 1e3 (1-D) or 1e4 (2-D, 3-D) to 1e6 particles. The first scene's entry is "scaling"
-  // (1-D), every entry is in "scaling_all".
-  json all_scaling = json::array();
-  for (const std::string& name : opt.scaling_scenes) {
-    const auto it = std::find_if(scenes.begin(), scenes.end(), [&](const SceneEntry& e) { return e.scene.name == name; });
-    if (it == scenes.end()) continue;
-    const int dim = it->scene.dimension;
-    // (resolution, steps): 1-D particle numbers; 2-D/3-D lattice rows per unit length.
-    const std::vector<std::pair<long, long>> ladder =
-        dim == 1   ? std::vector<std::pair<long, long>>{{1000, 400}, {10000, 60}, {100000, 12}, {1000000, 4}}
-        : dim == 2 ? std::vector<std::pair<long, long>>{{128, 8}, {362, 4}, {1024, 2}, {1448, 1}}
-                   : std::vector<std::pair<long, long>>{{32, 6}, {128, 3}, {512, 2}, {2048, 1}};
-    json points = json::array();
-    std::vector<double> n_log;
-    std::vector<double> t_log;
-    for (const auto& [n, steps] : ladder) {
-      if (terminal) std::cerr << "\rscaling: " << name << " at " << n << "..." << std::flush;
-      solver::RunOptions ro;
-      ro.particles = n;
-      ro.threads = 1;
-      ro.step_limit = steps;
-      const solver::RunResult r = solver::run_scene(it->scene, ro);
-      const double per_step = r.wall_seconds / static_cast<double>(r.steps);
-      points.push_back({{"particles", r.particles}, {"resolution", n}, {"steps", r.steps},
-                        {"wall_seconds", r.wall_seconds}, {"seconds_per_step", per_step},
-                        {"particle_updates_per_second", r.particle_updates_per_second}});
-      n_log.push_back(static_cast<double>(r.particles));
-      t_log.push_back(per_step);
-    }
-    if (terminal) std::cerr << "\r\033[K";
-    // Exponent p of seconds per step ∝ N^p (fitted_order returns minus the slope).
-    const json entry{{"scene", name}, {"dimension", dim}, {"threads", 1}, {"points", points},
-                     {"exponent", -fitted_order(n_log, t_log)}};
-    if (all_scaling.empty()) metrics["scaling"] = entry;
-    all_scaling.push_back(entry);
+  // Cost against particle number (from shard 1 when merging shards).
+  const json all_scaling =
+      opt.merge ? opt.merge->scaling : cost_against_particle_number(opt, scenes, terminal);
+  if (!all_scaling.empty()) {
+    metrics["scaling"] = all_scaling.front();
+    metrics["scaling_all"] = all_scaling;
   }
-  if (!all_scaling.empty()) metrics["scaling_all"] = all_scaling;
   metrics["pass"] = all_pass;
   metrics["failures"] = failures;
   write_text_atomically(opt.report_dir / "metrics.json", metrics.dump(2) + "\n");

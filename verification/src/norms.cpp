@@ -59,6 +59,13 @@ solver::ParticleTable planar_view(const solver::ParticleTable& state, const solv
 
 ErrorNorms l1_errors(const solver::ParticleTable& state, double time, const Reference& reference,
                      const NormOptions& options) {
+  std::vector<double> volumes(state.count);
+  for (std::size_t i = 0; i < state.count; ++i) volumes[i] = state.nu[i] / state.N[i];
+  return l1_errors(state, volumes, time, reference, options);
+}
+
+ErrorNorms l1_errors(const solver::ParticleTable& state, const std::vector<double>& volumes,
+                     double time, const Reference& reference, const NormOptions& options) {
   const auto d = static_cast<std::size_t>(state.dimension);
   const std::vector<double> jumps = reference.discontinuities(time);
   std::map<std::string, double> err;
@@ -69,7 +76,7 @@ ErrorNorms l1_errors(const solver::ParticleTable& state, double time, const Refe
     if (options.exclude_frozen && state.frozen[i]) continue;
     const double x = state.x[i * d];
     if (x < options.region_min || x > options.region_max) continue;
-    const double vol = state.nu[i] / state.N[i];
+    const double vol = volumes[i];
     const double extent = options.dimension == 1 ? vol : std::pow(vol, 1.0 / options.dimension);
     const double xl = x - 0.5 * extent;
     const double xr = x + 0.5 * extent;

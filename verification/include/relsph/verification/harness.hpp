@@ -3,10 +3,13 @@
 // against the exact reference, convergence orders, gates, regression against a blessed
 // baseline, timing, a run cache, and the report.
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace relsph::verification {
+
+struct MergeSources;  // shard.hpp
 
 struct HarnessOptions {
   std::string tier = "full";                ///< quick | full
@@ -25,6 +28,14 @@ struct HarnessOptions {
   /// ladders (cost against particle number; the resolutions follow each scene's dimension);
   /// empty: skipped.
   std::vector<std::string> scaling_scenes;
+  /// verify --shard I/N (shard.hpp): run only the jobs k with k % N == I - 1 in the stable job
+  /// order (scenes by file name, each ladder in order), write DIR/shard.json and no metrics;
+  /// shard 1 also runs the cost against particle number. 0/0: not sharded.
+  int shard_index = 0;
+  int shard_count = 0;
+  /// relsph report --merge (shard.hpp): no runs; every job's result comes from the shard that
+  /// ran it, the cost against particle number from shard 1.
+  std::shared_ptr<const MergeSources> merge;
 };
 
 /// Runs the harness; returns the process exit status (0: every gate passed, 1: a gate failed).
@@ -32,5 +43,8 @@ int run_harness(const HarnessOptions& options);
 
 /// 64-bit FNV-1a hash of a byte string, as 16 hex digits (the run cache key).
 std::string fnv1a_hex(const std::string& bytes);
+
+/// fnv1a_hex of the running executable (run cache keys, shard manifests, metrics "binary").
+std::string binary_hash();
 
 }  // namespace relsph::verification

@@ -48,6 +48,10 @@ struct ErrorNorms {
 
 ErrorNorms l1_errors(const solver::ParticleTable& state, double time, const Reference& reference,
                      const NormOptions& options);
+/// The same with the weights given: volumes[i] in place of V_i = nu_i / N_i (another code's
+/// cells or particles, score.hpp). l1_errors is this function with V_i = nu_i / N_i.
+ErrorNorms l1_errors(const solver::ParticleTable& state, const std::vector<double>& volumes,
+                     double time, const Reference& reference, const NormOptions& options);
 
 /// The same against a point reference (2-D/3-D), with point values: N, n, P, and v as the
 /// norm of the vector difference |v_a - v_ref(x_a)|. The region [region_min, region_max] applies
