@@ -40,6 +40,14 @@ add_executable(relsph_verification_tests unit/verification/test_norms.cpp
 target_link_libraries(relsph_verification_tests PRIVATE relsph::verification GTest::gtest_main
                                                        relsph_warnings)
 gtest_discover_tests(relsph_verification_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# relsph score and sharded verification: files and shards made by the tests, a few runs of at
+# most 400 particles (seconds), and the command's exit status on bad input.
+add_executable(relsph_score_tests unit/verification/test_score.cpp unit/verification/test_shard.cpp)
+target_link_libraries(relsph_score_tests PRIVATE relsph::verification GTest::gtest_main relsph_warnings)
+target_compile_definitions(relsph_score_tests PRIVATE
+  RELSPH_SCENE_DIR="${PROJECT_SOURCE_DIR}/verification/scenes" RELSPH_BINARY="$<TARGET_FILE:relsph>")
+add_dependencies(relsph_score_tests relsph)
+gtest_discover_tests(relsph_score_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 # Gate tests run real ladders (tens of seconds): label `verification`.
 add_executable(relsph_gate_tests unit/verification/test_gates.cpp)
 target_link_libraries(relsph_gate_tests PRIVATE relsph::verification GTest::gtest_main relsph_warnings)

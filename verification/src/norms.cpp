@@ -59,13 +59,15 @@ solver::ParticleTable planar_view(const solver::ParticleTable& state, const solv
 
 ErrorNorms l1_errors(const solver::ParticleTable& state, double time, const Reference& reference,
                      const NormOptions& options) {
-  std::vector<double> volumes(state.count);
-  for (std::size_t i = 0; i < state.count; ++i) volumes[i] = state.nu[i] / state.N[i];
-  return l1_errors(state, volumes, time, reference, options);
+  Weights weights;
+  weights.volume.resize(state.count);
+  for (std::size_t i = 0; i < state.count; ++i) weights.volume[i] = state.nu[i] / state.N[i];
+  return l1_errors(state, weights, time, reference, options);
 }
 
-ErrorNorms l1_errors(const solver::ParticleTable& state, const std::vector<double>& volumes,
-                     double time, const Reference& reference, const NormOptions& options) {
+ErrorNorms l1_errors(const solver::ParticleTable& state, const Weights& weights, double time,
+                     const Reference& reference, const NormOptions& options) {
+  const bool cells = !weights.lo.empty();
   const auto d = static_cast<std::size_t>(state.dimension);
   const std::vector<double> jumps = reference.discontinuities(time);
   std::map<std::string, double> err;
@@ -76,10 +78,10 @@ ErrorNorms l1_errors(const solver::ParticleTable& state, const std::vector<doubl
     if (options.exclude_frozen && state.frozen[i]) continue;
     const double x = state.x[i * d];
     if (x < options.region_min || x > options.region_max) continue;
-    const double vol = volumes[i];
+    const double vol = weights.volume[i];
     const double extent = options.dimension == 1 ? vol : std::pow(vol, 1.0 / options.dimension);
-    const double xl = x - 0.5 * extent;
-    const double xr = x + 0.5 * extent;
+    const double xl = cells ? weights.lo[i] : x - 0.5 * extent;
+    const double xr = cells ? weights.hi[i] : x + 0.5 * extent;
     bool average = options.average == "cell";
     if (options.average == "auto") {
       average = std::any_of(jumps.begin(), jumps.end(), [&](double j) { return j > xl && j < xr; });

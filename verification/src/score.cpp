@@ -325,7 +325,7 @@ ExternalData read_external(const fs::path& file, const solver::Scene& scene,
     t.id[i] = static_cast<std::int64_t>(i);
   }
   // Weights.
-  std::vector<double>& vol = out.volume;
+  std::vector<double>& vol = out.weights.volume;
   vol.resize(n);
   if (volume_col) {
     vol = *volume_col;
@@ -337,6 +337,8 @@ ExternalData read_external(const fs::path& file, const solver::Scene& scene,
     edge[0] = std::max(lo, x[0] - (edge[1] - x[0]));
     edge[n] = std::min(hi, x[n - 1] + (x[n - 1] - edge[n - 1]));
     for (std::size_t i = 0; i < n; ++i) vol[i] = edge[i + 1] - edge[i];
+    out.weights.lo.assign(edge.begin(), edge.end() - 1);
+    out.weights.hi.assign(edge.begin() + 1, edge.end());
   } else {
     const std::vector<double>& mass = raw.values.at("mass");
     for (std::size_t i = 0; i < n; ++i) {
@@ -538,7 +540,7 @@ int run_score(const ScoreOptions& o) {
     } else {
       ErrorNorms e;
       try {
-        e = l1_errors(state, in.data.volume, in.time, *reference, no);
+        e = l1_errors(state, in.data.weights, in.time, *reference, no);
       } catch (const InputError& err) {
         throw InputError(in.given + ": " + err.what());
       }

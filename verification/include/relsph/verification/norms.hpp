@@ -48,10 +48,17 @@ struct ErrorNorms {
 
 ErrorNorms l1_errors(const solver::ParticleTable& state, double time, const Reference& reference,
                      const NormOptions& options);
-/// The same with the weights given: volumes[i] in place of V_i = nu_i / N_i (another code's
-/// cells or particles, score.hpp). l1_errors is this function with V_i = nu_i / N_i.
-ErrorNorms l1_errors(const solver::ParticleTable& state, const std::vector<double>& volumes,
-                     double time, const Reference& reference, const NormOptions& options);
+/// Explicit weights (another code's cells or particles, score.hpp): V_i, and optionally the
+/// interval [lo_i, hi_i] over which the reference is averaged (empty: centred on x_i, of length
+/// V_i^(1/D), as for particles).
+struct Weights {
+  std::vector<double> volume;
+  std::vector<double> lo;
+  std::vector<double> hi;
+};
+/// The same with the weights given; l1_errors above is this function with V_i = nu_i / N_i.
+ErrorNorms l1_errors(const solver::ParticleTable& state, const Weights& weights, double time,
+                     const Reference& reference, const NormOptions& options);
 
 /// The same against a point reference (2-D/3-D), with point values: N, n, P, and v as the
 /// norm of the vector difference |v_a - v_ref(x_a)|. The region [region_min, region_max] applies

@@ -3,9 +3,11 @@
 // reference, the measured region and the gates; one file per resolution supplies the other
 // code's solution at the scene's time.t_end, as cell-centred grid data or as particles. The
 // errors are SPEC.md §6's volume-weighted L1 with the file's own weights:
-//   grid:      V_i = the cell width, from the cell centres (edges halfway between neighbouring
-//              centres, the outer edges mirrored, clipped to the domain) or a `volume` column;
-//              the reference is averaged over each cell (--average cell, the grid default);
+//   grid:      V_i = the cell width: from a `volume` column (cell i is [x_i - V_i/2, x_i + V_i/2]),
+//              else from the centres, with edges halfway between neighbouring centres and the
+//              outer edges mirrored about the end centres, clipped to the domain (exact for a
+//              uniform grid; a non-uniform grid should give its widths); the reference is
+//              averaged over each cell (--average cell, the grid default);
 //   particles: V_i = a `volume` column, or mass_i / N_i with N the computing-frame density
 //              (an `N` column, else W rho): SPEC.md's V = nu/N for an SR-SPH code.
 // Positions are mapped into the scene as x_scene = A x_file + S (A > 0).
@@ -16,6 +18,7 @@
 
 #include "relsph/solver/output.hpp"
 #include "relsph/solver/scene.hpp"
+#include "relsph/verification/norms.hpp"
 
 namespace relsph::verification {
 
@@ -39,9 +42,9 @@ struct ExternalReadOptions {
 struct ExternalData {
   std::filesystem::path file;
   solver::ParticleTable
-      state;                   ///< 1-D rows sorted by x: x, v, N, n, P, u, frozen (nu = V N, h = V)
-  std::vector<double> volume;  ///< the weights V_i
-  long resolution = 0;         ///< rows (cells or particles)
+      state;            ///< 1-D rows sorted by x: x, v, N, n, P, u, frozen (nu = V N, h = V)
+  Weights weights;      ///< V_i, and the cells [lo_i, hi_i] of a grid without widths
+  long resolution = 0;  ///< rows (cells or particles)
 };
 
 /// Reads a CSV file (a header line; lines starting with '#' skipped) or an HDF5 file (each
