@@ -35,21 +35,15 @@ void register_score_command(CLI::App& parent, int& exit_status) {
                                         "orders, gates and the report of relsph verify, "
                                         "one file per resolution");
   cmd->footer(
-      "Files: CSV with a header line (lines starting with # skipped), or HDF5 (--columns then "
-      "names dataset\n"
-      "paths, each N or N x 1). --columns maps relsph's names to the file's columns: x, rho "
-      "(rest-frame\n"
-      "density), p, vx are required; vt (enters W only), W (Lorentz factor), N (computing-frame "
-      "density,\n"
-      "else W rho), volume, mass (particles: volume = mass/N) and frozen (non-zero: not measured) "
-      "are\n"
-      "optional. Positions: x_scene = A x_file + S. --kind grid: cell-centred values, weights = "
-      "cell widths\n"
-      "(edges halfway between centres), the reference averaged over each cell, resolution = number "
-      "of\n"
-      "cells; --kind particles: weights = volume, or mass/N. The scene's time.t_end is the time "
-      "unless\n"
-      "--time is given. Multi-dimensional scenes are refused.");
+      R"(Files: CSV with a header line (lines starting with # skipped), or HDF5 (--columns then
+names dataset paths, each N or N x 1). --columns maps relsph's names to the file's columns: x,
+rho (rest-frame density), p, vx are required; vt (enters W only), W (Lorentz factor), N
+(computing-frame density, else W rho), volume, mass (particles: volume = mass/N) and frozen
+(non-zero: not measured) are optional. Positions: x_scene = A x_file + S. --kind grid:
+cell-centred values, weights = cell widths (a volume column, else edges halfway between the
+centres: exact for uniform grids), the reference averaged over each cell, resolution = number
+of cells; --kind particles: weights = volume, or mass/N. The time is the scene's time.t_end
+unless --time is given. 1-D scenes only: multi-dimensional scenes are refused.)");
   cmd->add_option("scene", *scene, "the scene (reference, region, gates): a 1-D scene file")
       ->required();
   cmd->add_option("--input", *inputs, "one file per resolution (repeatable)")->required();
