@@ -346,9 +346,11 @@ int run_harness(const HarnessOptions& opt) {
           job.dir = source.dir;
           job.cached = source.cached;
           job.failed = !source.error.empty() || !load_cached(job, scene);
-          job.error = !source.error.empty()
-                          ? source.error
-                          : "the run in " + source.dir.string() + " cannot be read";
+          if (job.failed) {
+            job.error = !source.error.empty()
+                            ? source.error
+                            : "the run in " + source.dir.string() + " cannot be read";
+          }
         } else if (!opt.force && load_cached(job, scene)) {
           job.cached = true;
         } else {
