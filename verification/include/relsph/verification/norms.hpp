@@ -48,6 +48,17 @@ struct ErrorNorms {
 
 ErrorNorms l1_errors(const solver::ParticleTable& state, double time, const Reference& reference,
                      const NormOptions& options);
+/// Explicit weights (another code's cells or particles, score.hpp): V_i, and optionally the
+/// interval [lo_i, hi_i] over which the reference is averaged (empty: centred on x_i, of length
+/// V_i^(1/D), as for particles).
+struct Weights {
+  std::vector<double> volume;
+  std::vector<double> lo;
+  std::vector<double> hi;
+};
+/// The same with the weights given; l1_errors above is this function with V_i = nu_i / N_i.
+ErrorNorms l1_errors(const solver::ParticleTable& state, const Weights& weights, double time,
+                     const Reference& reference, const NormOptions& options);
 
 /// Test particles: l1["x"] the mean position error |x - x_exact| and l1["r"] the mean radius
 /// error at `time` (trajectory_reference.cpp).
