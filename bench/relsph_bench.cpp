@@ -76,6 +76,23 @@ void BM_StepMultiD(benchmark::State& state, std::string scene_file, std::vector<
   state.counters["threads"] = threads;
 }
 
+// 1-D on a fixed curved metric against flat space: whole steps of the same smooth advection
+// (n = 1 + 0.5 sin, P = 1, V = 0.5, Gamma = 5/3, no dissipation) in Minkowski space, in the
+// gauge wave (verification/scenes/gauge_wave_sine.toml) and, for the static lapse, its stationary
+// flow: the GR overhead per particle update (metric at every particle and stage, the Eulerian
+// recovery, the source pass).
+template <class P>
+void BM_StepMetric(benchmark::State& state, std::string scene_file, std::vector<std::string> overrides) {
+  const long n = state.range(0);
+  const Scene scene = load_scene(std::string(RELSPH_SCENE_DIR) + "/" + scene_file, overrides);
+  Simulation<P> sim(typename P::Eos{scene.gamma}, solver_params(scene, 1, n),
+                    place_particles<1>(scene, make_profile(scene), n), make_metric<typename P::Metric>(scene));
+  for (int k = 0; k < 20; ++k) sim.step(1.0);
+  for (auto _ : state) benchmark::DoNotOptimize(sim.step(1.0));
+  state.counters["particle_updates_per_second"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void rate(benchmark::State& state, long particles) {
   state.counters["particle_updates_per_second"] =
       benchmark::Counter(static_cast<double>(particles), benchmark::Counter::kIsIterationInvariantRate);
@@ -97,7 +114,7 @@ template <class P>
 struct StageFixture {
   ParticleSet<1> p;
   Neighbours<1> nb;
-  ForceFactors factors;
+  ForceFactors<1> factors;
   Derivatives<1> deriv;
   DissipationParams diss;
   std::vector<double> radius;
@@ -185,6 +202,13 @@ void multi_d_sizes_3d(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMillisecond)->MinTime(1.0);
 }
 
+using M4NoneGaugeWave = Physics<1, CubicSpline, IdealGasEos, NoDissipation, true, GaugeWave>;
+using M4NoneStaticLapse = Physics<1, CubicSpline, IdealGasEos, NoDissipation, true, StaticLapse>;
+void metric_sizes(benchmark::internal::Benchmark* b) {
+  for (long n : {1000L, 10000L, 100000L}) b->Args({n});
+  b->Unit(benchmark::kMillisecond)->MinTime(1.0);
+}
+
 using M4Switch2D = Physics<2, CubicSpline, IdealGasEos, SwitchedDissipation, true>;
 using M4None2D = Physics<2, CubicSpline, IdealGasEos, NoDissipation, true>;
 using M4Switch3D = Physics<3, CubicSpline, IdealGasEos, SwitchedDissipation, true>;
@@ -204,6 +228,17 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("Step3D/m4_none", BM_StepMultiD<M4None3D>, std::string("shocktube_mild_3d.toml"),
                                std::vector<std::string>{})
       ->Apply(multi_d_sizes_3d);
+  // The same advection flat, in the gauge wave, and the stationary flow of the static lapse.
+  const std::vector<std::string> flat_sine{"physics.gamma=\"5/3\"", "dissipation.scheme=\"none\"",
+                                           "initial.v=0.5", "time.cfl=0.3"};
+  benchmark::RegisterBenchmark("StepMetric/minkowski", BM_StepMetric<M4None>, std::string("sine_advection.toml"), flat_sine)
+      ->Apply(metric_sizes);
+  benchmark::RegisterBenchmark("StepMetric/gauge_wave", BM_StepMetric<M4NoneGaugeWave>, std::string("gauge_wave_sine.toml"),
+                               std::vector<std::string>{})
+      ->Apply(metric_sizes);
+  benchmark::RegisterBenchmark("StepMetric/static_lapse", BM_StepMetric<M4NoneStaticLapse>,
+                               std::string("lapse_stationary_flow.toml"), std::vector<std::string>{})
+      ->Apply(metric_sizes);
   benchmark::RegisterBenchmark("Step/m4_switch", BM_Step<M4Switch>, std::string("switch"))->Apply(sizes);
   benchmark::RegisterBenchmark("Step/m4_constant", BM_Step<M4Constant>, std::string("constant"))->Apply(sizes);
   benchmark::RegisterBenchmark("Step/m4_none", BM_Step<M4None>, std::string("none"))->Apply(sizes);

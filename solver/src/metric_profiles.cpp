@@ -28,31 +28,50 @@ InitialProfile gauge_wave_profile(const Scene& scene, const InitialProfile& flat
   const double A = scene.metric.amplitude;
   const double d = scene.metric.wavelength;
   const double k = 2.0 * std::numbers::pi / d;
-  const double V = flat.velocity(scene.line.min);
-  const double W = flat.lorentz(scene.line.min);
-  const auto rest_density = flat.lab_density;  // N0(X) = W n0(X)
+  const double lo = scene.line.min;
+  const double len = scene.line.length();
   const auto F = [=](double u) { return u - (A / k) * (std::cos(k * u) - 1.0); };
+  // The flat state at Minkowski (T, X): a uniform-velocity profile advected, n0(X - V T), with X
+  // wrapped onto the periodic line. (For a Riemann problem whose interfaces sit where T = 0,
+  // the slice meets each state only outside the fans, where this is exact too.)
+  struct Flat {
+    double n, V, W, P;
+  };
+  const auto flat_at = [=](double T, double X) {
+    const auto wrap = [&](double s) {
+      if (s >= lo && s < lo + len) return s;
+      double w = std::fmod(s - lo, len);
+      if (w < 0.0) w += len;
+      return lo + w;
+    };
+    const double X0 = wrap(X);
+    const double s = wrap(X0 - flat.velocity(X0) * T);
+    const double W = flat.lorentz(s);
+    return Flat{flat.lab_density(s) / W, flat.velocity(s), W, flat.pressure(s)};
+  };
   // The state at the t = 0 point x of the gauge-wave chart.
   struct Point {
-    double n, ut, ux, H;
+    double n, ut, ux, H, P;
   };
   const auto at = [=](double x) {
     const double T = 0.5 * (F(-x) + x);
     const double X = 0.5 * (x - F(-x));
-    const double n = rest_density(X - V * T) / W;
+    const Flat q = flat_at(T, X);
+    const double n = q.n;
     const double H = 1.0 - A * std::sin(k * x);
-    const double uT = W;
-    const double uX = W * V;
+    const double uT = q.W;
+    const double uX = q.W * q.V;
     const double ut = 0.5 * ((uT - uX) / H + uT + uX);
     const double ux = 0.5 * (uT + uX - (uT - uX) / H);
-    return Point{n, ut, ux, H};
+    return Point{n, ut, ux, H, q.P};
   };
   InitialProfile p;
   p.lab_density = [=](double x) {
     const Point q = at(x);
     return q.H * q.ut * q.n;  // N* = sqrt(-g) u^t n, sqrt(-g) = H
   };
-  p.pressure = flat.pressure;
+  p.pressure = [=](double x) { return at(x).P; };
+  p.breaks = flat.breaks;  // interfaces where T = 0 map to themselves
   p.velocity = [=](double x) {
     const Point q = at(x);
     return q.ux / q.ut;

@@ -468,12 +468,25 @@ void read_metric(Scene& s, const Reader& r) {
           "'stationary' is the equilibrium of metric.type = 'static_lapse'");
   if (m.type == "gauge_wave") {
     require(s.dimension == 1, r, "metric.type", "the gauge wave is set up for 1-D runs so far");
-    require(in.type == "sine", r, "initial.type",
-            "under the gauge wave, initial states are flat-space advection profiles ('sine'; amplitude 0 for a uniform gas)");
+    require(in.type == "sine" || in.type == "riemann", r, "initial.type",
+            "under the gauge wave, initial states are flat-space advection profiles ('sine'; amplitude 0 for a "
+            "uniform gas) or a periodic Riemann problem ('riemann')");
     const Axis& x = s.domain.x();
     const double periods = x.length() / m.wavelength;
     require(x.periodic() && std::abs(periods - std::round(periods)) < 1e-12, r, "metric.wavelength",
             "must divide the periodic x extent (the metric must be periodic too)");
+    if (in.type == "riemann") {
+      // The t = 0 slice has Minkowski time T = (A d/4 pi)(1 - cos 2 pi x/d) >= 0: zero where x is a
+      // multiple of d. Interfaces there start on the Minkowski slice T = 0, so the initial data are
+      // the two states themselves (the fans have not reached the slice anywhere else).
+      const auto on_slice_zero = [&](double xv) {
+        const double q = xv / m.wavelength;
+        return std::abs(q - std::round(q)) < 1e-12;
+      };
+      require(on_slice_zero(x.min), r, "domain.xmin", "must be a multiple of metric.wavelength (an interface of the periodic Riemann problem, at T = 0)");
+      require(on_slice_zero(in.x0), r, "initial.x0", "must be a multiple of metric.wavelength (T = 0 on the initial slice there)");
+      require(in.smoothing == 0.0, r, "initial.smoothing", "must be 0 under the gauge wave");
+    }
   }
   if (m.type == "static_lapse") {
     require(s.dimension == 1, r, "metric.type", "the static lapse is set up for 1-D runs so far");

@@ -44,8 +44,12 @@ class GaugeWaveReference final : public Reference {
  public:
   explicit GaugeWaveReference(const solver::Scene& s)
       : solution_(exact::GaugeWave(s.metric.amplitude, s.metric.wavelength), flat(s),
-                  std::shared_ptr<const exact::Eos>(exact::make_eos(s.eos, s.gamma))) {}
-  std::string name() const override { return "Minkowski advection in gauge-wave coordinates"; }
+                  std::shared_ptr<const exact::Eos>(exact::make_eos(s.eos, s.gamma))),
+        type_(s.initial.type) {}
+  std::string name() const override {
+    return type_ == "riemann" ? "Minkowski periodic Riemann problem in gauge-wave coordinates"
+                              : "Minkowski advection in gauge-wave coordinates";
+  }
   SampledState at(double x, double t) const override {
     const exact::GaugeWaveState q = solution_.at(t, x);
     return SampledState{q.n, q.P, q.vx(), 0.0, q.N_star() / q.n};
@@ -57,6 +61,12 @@ class GaugeWaveReference final : public Reference {
  private:
   static exact::FlatSolution flat(const solver::Scene& s) {
     const solver::InitialState& in = s.initial;
+    if (in.type == "riemann") {
+      // Two interfaces per period where the t = 0 slice has T = 0 (scene.cpp): the periodic
+      // Riemann solution of the Minkowski chart.
+      std::shared_ptr<const Reference> riemann = make_periodic_riemann_reference(s);
+      return [riemann](double T, double X) { return riemann->at(X, T); };
+    }
     const double w = 1.0 / std::sqrt((1.0 - in.v) * (1.0 + in.v));
     const double to_rest = in.density_frame == "lab" ? 1.0 / w : 1.0;
     auto adv = std::make_shared<exact::Advection>(
@@ -64,6 +74,7 @@ class GaugeWaveReference final : public Reference {
     return [adv](double T, double X) { return adv->at(X, T); };
   }
   exact::GaugeWaveSolution solution_;
+  std::string type_;
 };
 
 class PeriodicLapseReference final : public Reference {
@@ -95,8 +106,8 @@ std::unique_ptr<Reference> make_metric_reference(const solver::Scene& scene) {
     return solver::InputError(scene.file.string() + ": key 'verify.reference' = '" + ref + "': " + why);
   };
   if (ref == "gauge_wave") {
-    if (scene.metric.type != "gauge_wave" || scene.initial.type != "sine") {
-      throw refuse("needs metric.type = 'gauge_wave' and initial.type = 'sine'");
+    if (scene.metric.type != "gauge_wave" || (scene.initial.type != "sine" && scene.initial.type != "riemann")) {
+      throw refuse("needs metric.type = 'gauge_wave' and initial.type = 'sine' or 'riemann'");
     }
     return std::make_unique<GaugeWaveReference>(scene);
   }

@@ -295,6 +295,10 @@ class SimpleWaveReference final : public Reference {
 
 }  // namespace
 
+std::unique_ptr<Reference> make_periodic_riemann_reference(const solver::Scene& scene) {
+  return std::make_unique<PeriodicRiemannReference>(scene);
+}
+
 std::unique_ptr<Reference> make_exact_reference(const solver::Scene& scene) {
   const std::string& ref = scene.reference;
   const std::string& type = scene.initial.type;

@@ -32,7 +32,7 @@ MetricComponents<double> plain_components(const M& m, double t, const Eigen::Vec
 // d_l g_mn from the dual numbers against a fourth-order central difference of the components.
 template <class M>
 void expect_derivatives_match_differences(const M& m, double t, const Eigen::Vector3d& x) {
-  const MetricPoint p = metric_at<M, 3>(m, t, x);
+  const LocalMetric<3> p = metric_at<M, 3>(m, t, x);
   const double step = 1e-4;
   for (int l = 0; l < 4; ++l) {
     const auto shifted = [&](double by) {
@@ -68,7 +68,7 @@ TEST(Metric, GaugeWaveSplit) {
   const double t = 0.3, x = 0.2;
   const double H = 1.0 - 0.1 * std::sin(2.0 * std::numbers::pi * (x - t));
   const double dH_dx = -0.1 * 2.0 * std::numbers::pi * std::cos(2.0 * std::numbers::pi * (x - t));
-  const MetricPoint m = metric_at<GaugeWave, 1>(gw, t, Vec<1>(x));
+  const LocalMetric<1> m = metric_at<GaugeWave, 1>(gw, t, Vec<1>(x));
   EXPECT_NEAR(m.alpha, std::sqrt(H), 1e-15);
   EXPECT_NEAR(m.sqrt_gamma, std::sqrt(H), 1e-15);
   EXPECT_NEAR(m.sqrt_minus_g(), H, 1e-15);
@@ -80,18 +80,24 @@ TEST(Metric, GaugeWaveSplit) {
 TEST(Metric, SchwarzschildKerrSchildSplitOnTheAxis) {
   const KerrSchild ks{1.0, 0.0};
   for (double r : {1.5, 2.0, 3.0, 10.0}) {  // inside, on and outside the horizon
-    const MetricPoint m = metric_at<KerrSchild, 1>(ks, 0.0, Vec<1>(r));
+    const LocalMetric<1> m = metric_at<KerrSchild, 1>(ks, 0.0, Vec<1>(r));
     const double f = 2.0 / r;
     EXPECT_NEAR(m.alpha, 1.0 / std::sqrt(1.0 + f), 1e-14) << r;
     EXPECT_NEAR(m.beta[0], f / (1.0 + f), 1e-14) << r;
     EXPECT_NEAR(m.g(1, 1), 1.0 + f, 1e-14) << r;
     EXPECT_NEAR(m.sqrt_minus_g(), 1.0, 1e-14) << r;
-    EXPECT_NEAR(m.g(2, 2), 1.0, 1e-15);
-    EXPECT_NEAR(m.g(1, 2), 0.0, 1e-15);
+    // The full metric on the axis is block-diagonal with an identity transverse block, so the
+    // 1-D restriction is exact: the same split from the 3-D evaluation.
+    const LocalMetric<3> m3 = metric_at<KerrSchild, 3>(ks, 0.0, Eigen::Vector3d(r, 0.0, 0.0));
+    EXPECT_NEAR(m3.g(2, 2), 1.0, 1e-15);
+    EXPECT_NEAR(m3.g(1, 2), 0.0, 1e-15);
+    EXPECT_NEAR(m3.alpha, m.alpha, 1e-15);
+    EXPECT_NEAR(m3.sqrt_minus_g(), m.sqrt_minus_g(), 1e-14);
+    EXPECT_NEAR(m3.dlog_sqrt_minus_g[1], m.dlog_sqrt_minus_g[1], 1e-14);
   }
   // Kerr: sqrt(-g) = 1 everywhere, and the horizon at r+ = M + sqrt(M^2 - a^2).
   const KerrSchild kerr{1.0, 0.9};
-  const MetricPoint m = metric_at<KerrSchild, 3>(kerr, 0.0, Eigen::Vector3d(2.0, 1.0, -0.7));
+  const LocalMetric<3> m = metric_at<KerrSchild, 3>(kerr, 0.0, Eigen::Vector3d(2.0, 1.0, -0.7));
   EXPECT_NEAR(m.sqrt_minus_g(), 1.0, 1e-13);
   EXPECT_NEAR(kerr.horizon_radius(), 1.0 + std::sqrt(1.0 - 0.81), 1e-15);
 }
@@ -108,7 +114,7 @@ TEST(Metric, CanonicalVariablesRecoverInKerrSchild) {
   while (checked < 200) {
     const Vec<2> x(pos(rng), pos(rng));
     if (x.norm() < 2.5) continue;
-    const MetricPoint m = metric_at<KerrSchild, 2>(kerr, 0.0, x);
+    const LocalMetric<2> m = metric_at<KerrSchild, 2>(kerr, 0.0, x);
     const Vec<2> v(speed(rng), speed(rng));
     const double theta = coordinate_lorentz_factor<2>(m, v);
     if (!std::isfinite(theta)) continue;  // not timelike at this point
@@ -135,7 +141,7 @@ TEST(Metric, CanonicalVariablesRecoverInKerrSchild) {
 TEST(Metric, StaticSourceIsTheHydrostaticTerm) {
   const StaticLapse sl{0.1, 0.2};
   const double x = 0.31, n = 1.3, P = 0.7, u = 0.9;
-  const MetricPoint m = metric_at<StaticLapse, 1>(sl, 0.0, Vec<1>(x));
+  const LocalMetric<1> m = metric_at<StaticLapse, 1>(sl, 0.0, Vec<1>(x));
   const double k = 2.0 * std::numbers::pi;
   const double alpha = 1.0 + 0.1 * std::sin(k * x), dalpha = 0.1 * k * std::cos(k * x);
   const double B = 1.0 + 0.2 * std::cos(k * x), dB = -0.2 * k * std::sin(k * x);
@@ -152,17 +158,17 @@ TEST(Metric, StaticSourceIsTheHydrostaticTerm) {
 // the coordinate speed of light alpha sqrt(gamma^xx) otherwise.
 TEST(Metric, CoordinateSignalSpeeds) {
   const StaticLapse flatish{0.0, 0.0};
-  const MetricPoint flat = metric_at<StaticLapse, 1>(flatish, 0.0, Vec<1>(0.2));
+  const LocalMetric<1> flat = metric_at<StaticLapse, 1>(flatish, 0.0, Vec<1>(0.2));
   const double v = 0.6, W = 1.25, cs = 0.4;
   EXPECT_NEAR(extreme_coordinate_signal_speed<1>(flat, Vec<1>(v), W, cs, Vec<1>::Ones()),
               extreme_signal_speed(v, 0.0, W, cs), 1e-15);
   // Light: cs -> 1 gives the coordinate light speeds dx/dt = alpha/sqrt(B) (static lapse) and
   // 1 (gauge wave, null cones at 45 degrees) for any fluid velocity.
   const StaticLapse sl{0.1, 0.2};
-  const MetricPoint m = metric_at<StaticLapse, 1>(sl, 0.0, Vec<1>(0.2));
+  const LocalMetric<1> m = metric_at<StaticLapse, 1>(sl, 0.0, Vec<1>(0.2));
   EXPECT_NEAR(extreme_coordinate_signal_speed<1>(m, Vec<1>(0.0), 1.0, 1.0, Vec<1>::Ones()),
               m.alpha * std::sqrt(m.gamma_inv(0, 0)), 1e-14);
-  const MetricPoint g = metric_at<GaugeWave, 1>(GaugeWave{0.1, 1.0}, 0.1, Vec<1>(0.7));
+  const LocalMetric<1> g = metric_at<GaugeWave, 1>(GaugeWave{0.1, 1.0}, 0.1, Vec<1>(0.7));
   const double vx = 0.3;
   const double Wx = g.alpha * coordinate_lorentz_factor<1>(g, Vec<1>(vx));
   EXPECT_NEAR(extreme_coordinate_signal_speed<1>(g, Vec<1>(vx), Wx, 1.0 - 1e-12, Vec<1>::Ones()), 1.0, 1e-9);

@@ -98,7 +98,7 @@ void compare_with_brute_force(const Domain& dom, int side, unsigned seed) {
   ParticleSet<D> real = p;
   real.resize(nr, true, true);
   const ParticleSet<D> images = all_images(real, dom);
-  ForceFactors factors;
+  ForceFactors<D> factors;
   compute_force_factors<Phys>(images, factors, 1);
   DissipationParams diss = params.dissipation;
 

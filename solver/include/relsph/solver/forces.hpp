@@ -34,7 +34,7 @@ struct Derivatives {
 /// sigma/h^(D+1), P/(N^2 Omega) and, in 1-D, the extreme signal speed (even in v_par, since the
 /// line of sight is ±x).
 template <class Physics>
-void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors& f, int threads) {
+void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors<Physics::D>& f, int threads) {
   constexpr int D = Physics::D;
   using Ops = KernelOps<typename Physics::Kernel, D>;
   const std::size_t total = p.size();
@@ -54,7 +54,7 @@ void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors& f, in
       if constexpr (D == 1) f.alpha[i] = extreme_signal_speed(p.v[i][0], 0.0, p.gamma[i], p.cs[i]);
     } else {
       // SPEC.md §3: sqrt(-g_a) P_a / N*_a^2 (and Omega_a), with N* the summed density.
-      const MetricPoint& m = (*f.metric)[i];
+      const LocalMetric<D>& m = (*f.metric)[i];
       f.pressure_term[i] *= m.sqrt_minus_g();
       if constexpr (D == 1) {
         f.alpha[i] = extreme_coordinate_signal_speed<D>(m, p.v[i], p.gamma[i], p.cs[i], Vec<D>::Ones());
@@ -66,7 +66,7 @@ void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors& f, in
 /// The metric source terms of particle a (metric_terms.hpp): + (sqrt(-g)/(2N*)) T d_i g in
 /// dS_i/dt and - (sqrt(-g)/(2N*)) T d_t g in deps^/dt (SPEC.md §3).
 template <class Physics>
-void add_metric_source(const ParticleSet<Physics::D>& p, const MetricPoint& m, std::size_t a,
+void add_metric_source(const ParticleSet<Physics::D>& p, const LocalMetric<Physics::D>& m, std::size_t a,
                        ForceSums<Physics::D>& sum) {
   constexpr int D = Physics::D;
   const double theta = p.gamma[a] / m.alpha;
@@ -80,7 +80,7 @@ void add_metric_source(const ParticleSet<Physics::D>& p, const MetricPoint& m, s
 
 template <class Physics, class Nb>
 void compute_derivatives(const ParticleSet<Physics::D>& p, const Nb& nb,
-                         const DissipationParams& diss, ForceFactors& factors,
+                         const DissipationParams& diss, ForceFactors<Physics::D>& factors,
                          Derivatives<Physics::D>& out, int threads) {
   constexpr int D = Physics::D;
   const std::size_t nr = p.n_real;

@@ -5,7 +5,7 @@
 //   - a curved metric writes its components g_mu_nu(t, x, y, z) once, as a template over the
 //     scalar type (`components`); evaluated with dual numbers (dual.hpp) at a particle it gives
 //     the 3+1 split (lapse alpha, shift beta^i, spatial metric and its inverse, sqrt(gamma)) and
-//     the derivatives d_lambda g_mu_nu that the source terms need (MetricPoint).
+//     the derivatives d_lambda g_mu_nu that the source terms need (LocalMetric).
 // A declared metric that does not provide its components does not satisfy MetricPolicy, and a
 // Physics with it does not compile (tests/compile_fail proves it).
 //
@@ -37,49 +37,65 @@ struct Minkowski {
 /// coordinates for plain and dual scalars, says whether it depends on time, and which run
 /// dimensions its symmetry allows.
 template <class M>
-concept MetricPolicy = M::is_flat || requires(const M& m, const Dual4& c, MetricComponents<Dual4>& g,
+concept MetricPolicy = M::is_flat || requires(const M& m, const Dual<2>& c, MetricComponents<Dual<2>>& g,
                                               int dimension) {
   { M::is_static } -> std::convertible_to<bool>;
   { m.components(c, c, c, c, g) };
   { m.dimension_allowed(dimension) } -> std::convertible_to<bool>;
 };
 
-/// The metric at one event: components, their derivatives and the 3+1 split. Indices: 0 = t,
-/// 1..3 = x, y, z; spatial arrays are indexed 0..2 for x, y, z.
-struct MetricPoint {
-  Eigen::Matrix4d g = Eigen::Matrix4d::Identity();           ///< g_mu_nu
-  std::array<Eigen::Matrix4d, 4> dg{};                        ///< dg[l](m, n) = d_l g_mn
-  std::array<double, 4> dlog_sqrt_minus_g{0.0, 0.0, 0.0, 0.0};  ///< d_l ln sqrt(-g)
+/// The metric at one event, restricted to a D-dimensional run: the block of t and the run's D
+/// coordinates (the metric must be block-diagonal in the others there, `dimension_allowed`),
+/// the derivatives along them, and the 3+1 split. Index 0 is t, 1..D the run's coordinates;
+/// spatial arrays (beta, gamma_inv) are indexed 0..D-1.
+template <int D>
+struct LocalMetric {
+  using Block = Eigen::Matrix<double, D + 1, D + 1>;
+  Block g = Block::Identity();                                ///< g_mu_nu on the block
+  std::array<Block, D + 1> dg{};                              ///< dg[l](m, n) = d_l g_mn
+  std::array<double, D + 1> dlog_sqrt_minus_g{};              ///< d_l ln sqrt(-g) (the full g)
   double alpha = 1.0;                                         ///< lapse
-  Eigen::Vector3d beta = Eigen::Vector3d::Zero();             ///< shift beta^i
-  Eigen::Matrix3d gamma_inv = Eigen::Matrix3d::Identity();    ///< gamma^ij
-  double sqrt_gamma = 1.0;                                    ///< sqrt(det gamma_ij)
+  Eigen::Matrix<double, D, 1> beta = Eigen::Matrix<double, D, 1>::Zero();  ///< shift beta^i
+  Eigen::Matrix<double, D, D> gamma_inv = Eigen::Matrix<double, D, D>::Identity();  ///< gamma^ij
+  double sqrt_gamma = 1.0;  ///< sqrt(det gamma_ij) of the full spatial metric
   double sqrt_minus_g() const { return alpha * sqrt_gamma; }
 };
 
-/// Evaluates a curved metric at (t, x) (x: the first D coordinates; the others are 0).
+/// Evaluates a curved metric at (t, x) (x: the run's D coordinates; the others are 0), with
+/// dual numbers seeded in t and the D coordinates. The transverse coordinates enter sqrt(-g)
+/// through the diagonal of their block.
 template <class M, int D>
-MetricPoint metric_at(const M& metric, double t, const Eigen::Matrix<double, D, 1>& x) {
+LocalMetric<D> metric_at(const M& metric, double t, const Eigen::Matrix<double, D, 1>& x) {
+  using T = Dual<D + 1>;
   std::array<double, 3> xs{0.0, 0.0, 0.0};
   for (int d = 0; d < D; ++d) xs[static_cast<std::size_t>(d)] = x[d];
-  MetricComponents<Dual4> c;
-  metric.components(Dual4(t, 0), Dual4(xs[0], 1), Dual4(xs[1], 2), Dual4(xs[2], 3), c);
-  MetricPoint m;
-  for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) {
-      const Dual4& gij = c[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+  MetricComponents<T> c;
+  metric.components(T(t, 0), T(xs[0], 1), T(xs[1], 2), T(xs[2], 3), c);
+  LocalMetric<D> m;
+  for (int i = 0; i <= D; ++i) {
+    for (int j = 0; j <= D; ++j) {
+      const T& gij = c[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
       m.g(i, j) = gij.v;
-      for (int l = 0; l < 4; ++l) m.dg[static_cast<std::size_t>(l)](i, j) = gij.d[static_cast<std::size_t>(l)];
+      for (int l = 0; l <= D; ++l) m.dg[static_cast<std::size_t>(l)](i, j) = gij.d[static_cast<std::size_t>(l)];
     }
   }
-  const Eigen::Matrix3d gamma = m.g.block<3, 3>(1, 1);
+  const Eigen::Matrix<double, D, D> gamma = m.g.template bottomRightCorner<D, D>();
   m.gamma_inv = gamma.inverse();
-  m.sqrt_gamma = std::sqrt(gamma.determinant());
-  const Eigen::Vector3d beta_lower = m.g.block<3, 1>(1, 0);
+  const Eigen::Matrix<double, D, 1> beta_lower = m.g.template block<D, 1>(1, 0);
   m.beta = m.gamma_inv * beta_lower;
   m.alpha = std::sqrt(beta_lower.dot(m.beta) - m.g(0, 0));
-  const Eigen::Matrix4d g_inv = m.g.inverse();
-  for (std::size_t l = 0; l < 4; ++l) m.dlog_sqrt_minus_g[l] = 0.5 * (g_inv.cwiseProduct(m.dg[l])).sum();
+  double transverse = 1.0;  // det of the transverse (diagonal) block
+  std::array<double, D + 1> dlog_transverse{};
+  for (int k = D + 1; k < 4; ++k) {
+    const T& gkk = c[static_cast<std::size_t>(k)][static_cast<std::size_t>(k)];
+    transverse *= gkk.v;
+    for (int l = 0; l <= D; ++l) dlog_transverse[static_cast<std::size_t>(l)] += 0.5 * gkk.d[static_cast<std::size_t>(l)] / gkk.v;
+  }
+  m.sqrt_gamma = std::sqrt(gamma.determinant() * transverse);
+  const typename LocalMetric<D>::Block g_inv = m.g.inverse();
+  for (std::size_t l = 0; l <= D; ++l) {
+    m.dlog_sqrt_minus_g[l] = 0.5 * (g_inv.cwiseProduct(m.dg[l])).sum() + dlog_transverse[l];
+  }
   return m;
 }
 

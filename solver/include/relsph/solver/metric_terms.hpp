@@ -1,6 +1,6 @@
 #pragma once
 // Where a curved metric enters the SPH equations (SPEC.md §3; Rosswog 2010, CQG 27, 114108),
-// one function each, for a particle at a MetricPoint (metric.hpp) with coordinate velocity
+// one function each, for a particle at a LocalMetric<D> (metric.hpp) with coordinate velocity
 // v^i = dx^i/dt, v^mu = (1, v^i):
 //   Theta = (-g_mu_nu v^mu v^nu)^(-1/2) = u^t,  N* = sqrt(-g) Theta n,
 //   S_i = Theta w g_i_mu v^mu,                   eps^ = S_i v^i + (1 + u)/Theta.
@@ -21,26 +21,26 @@
 
 namespace relsph::solver {
 
-/// v^mu = (1, v^1..v^D, 0...): the four-component coordinate velocity of a D-dimensional run.
+/// v^mu = (1, v^1..v^D): the coordinate velocity with its time component.
 template <int D>
-Eigen::Vector4d four_velocity_direction(const Vec<D>& v) {
-  Eigen::Vector4d w = Eigen::Vector4d::Zero();
+Eigen::Matrix<double, D + 1, 1> four_velocity_direction(const Vec<D>& v) {
+  Eigen::Matrix<double, D + 1, 1> w;
   w[0] = 1.0;
-  for (int d = 0; d < D; ++d) w[d + 1] = v[d];
+  w.template tail<D>() = v;
   return w;
 }
 
 /// Theta = u^t = (-g_mu_nu v^mu v^nu)^(-1/2); NaN if v is not timelike.
 template <int D>
-double coordinate_lorentz_factor(const MetricPoint& m, const Vec<D>& v) {
-  const Eigen::Vector4d w = four_velocity_direction<D>(v);
+double coordinate_lorentz_factor(const LocalMetric<D>& m, const Vec<D>& v) {
+  const Eigen::Matrix<double, D + 1, 1> w = four_velocity_direction<D>(v);
   return 1.0 / std::sqrt(-(w.dot(m.g * w)));
 }
 
 /// The canonical momentum S_i = Theta w g_i_mu v^mu (lower index, first D components).
 template <int D>
-Vec<D> canonical_momentum(const MetricPoint& m, const Vec<D>& v, double theta, double w) {
-  const Eigen::Vector4d lowered = m.g * four_velocity_direction<D>(v);
+Vec<D> canonical_momentum(const LocalMetric<D>& m, const Vec<D>& v, double theta, double w) {
+  const Eigen::Matrix<double, D + 1, 1> lowered = m.g * four_velocity_direction<D>(v);
   Vec<D> S;
   for (int d = 0; d < D; ++d) S[d] = theta * w * lowered[d + 1];
   return S;
@@ -48,33 +48,33 @@ Vec<D> canonical_momentum(const MetricPoint& m, const Vec<D>& v, double theta, d
 
 /// gamma^ij S_i S_j over the run's D components (the metric is block-diagonal in the others).
 template <int D>
-double spatial_norm2_upper(const MetricPoint& m, const Vec<D>& S) {
-  return S.dot(m.gamma_inv.topLeftCorner<D, D>() * S);
+double spatial_norm2_upper(const LocalMetric<D>& m, const Vec<D>& S) {
+  return S.dot(m.gamma_inv * S);
 }
 template <int D>
-double spatial_dot_upper(const MetricPoint& m, const Vec<D>& a, const Vec<D>& b) {
-  return a.dot(m.gamma_inv.topLeftCorner<D, D>() * b);
+double spatial_dot_upper(const LocalMetric<D>& m, const Vec<D>& a, const Vec<D>& b) {
+  return a.dot(m.gamma_inv * b);
 }
 
 /// The flat-space energy of the recovery, (eps^ + beta^i S_i)/alpha.
 template <int D>
-double eulerian_energy(const MetricPoint& m, const Vec<D>& S, double eps) {
-  return (eps + m.beta.head<D>().dot(S)) / m.alpha;
+double eulerian_energy(const LocalMetric<D>& m, const Vec<D>& S, double eps) {
+  return (eps + m.beta.dot(S)) / m.alpha;
 }
 
 /// The coordinate velocity v^i = alpha V^i - beta^i from the recovered W and w:
 /// V^i = gamma^ij S_j / (w W).
 template <int D>
-Vec<D> coordinate_velocity(const MetricPoint& m, const Vec<D>& S, double W, double w) {
-  return m.alpha * (m.gamma_inv.topLeftCorner<D, D>() * S) / (w * W) - m.beta.head<D>();
+Vec<D> coordinate_velocity(const LocalMetric<D>& m, const Vec<D>& S, double W, double w) {
+  return m.alpha * (m.gamma_inv * S) / (w * W) - m.beta;
 }
 
 /// The source terms per baryon, d_l for l = 0 (t) .. D: (w Theta/2) v^mu v^nu d_l g_mu_nu +
 /// (sqrt(-g) P/N*) d_l ln sqrt(-g). dS_i/dt gains source[i+1], deps^/dt loses source[0].
 template <int D>
-Eigen::Matrix<double, D + 1, 1> metric_source(const MetricPoint& m, const Vec<D>& v, double theta,
+Eigen::Matrix<double, D + 1, 1> metric_source(const LocalMetric<D>& m, const Vec<D>& v, double theta,
                                               double w, double pressure_per_density) {
-  const Eigen::Vector4d vmu = four_velocity_direction<D>(v);
+  const Eigen::Matrix<double, D + 1, 1> vmu = four_velocity_direction<D>(v);
   Eigen::Matrix<double, D + 1, 1> s;
   for (int l = 0; l <= D; ++l) {
     s[l] = 0.5 * w * theta * vmu.dot(m.dg[static_cast<std::size_t>(l)] * vmu) +
@@ -89,10 +89,10 @@ Eigen::Matrix<double, D + 1, 1> metric_source(const MetricPoint& m, const Vec<D>
 /// V_n = V^e / sqrt(gamma^ee) the component along the unit normal of the local frame.
 /// Returns max(0, lambda+, -lambda-).
 template <int D>
-double extreme_coordinate_signal_speed(const MetricPoint& m, const Vec<D>& v, double W, double cs,
+double extreme_coordinate_signal_speed(const LocalMetric<D>& m, const Vec<D>& v, double W, double cs,
                                        const Vec<D>& e) {
-  const auto gi = m.gamma_inv.topLeftCorner<D, D>();
-  const Vec<D> beta = m.beta.head<D>();
+  const auto gi = m.gamma_inv;
+  const Vec<D> beta = m.beta;
   const Vec<D> V_up = (v + beta) / m.alpha;
   const double gee = e.dot(gi * e);
   const double root_gee = std::sqrt(gee);

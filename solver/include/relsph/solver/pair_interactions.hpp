@@ -46,12 +46,13 @@ inline void density_pair(double r, double hinv, double nu_b, double& s0, double&
 }
 
 /// Per-particle factors of the force terms, computed once per stage (ghosts included).
+template <int D>
 struct ForceFactors {
   std::vector<double> alpha;          ///< 1-D: each particle's extreme signal speed
   std::vector<double> hinv;           ///< 1/h
   std::vector<double> grad_norm;      ///< sigma / h^(D+1)
   std::vector<double> pressure_term;  ///< sqrt(-g) P / (N^2 Omega) (flat: P / (N^2 Omega))
-  const std::vector<MetricPoint>* metric = nullptr;  ///< curved metric: at every particle
+  const std::vector<LocalMetric<D>>* metric = nullptr;  ///< curved metric: at every particle
 };
 
 /// What the force loop holds of particle a while it visits a's neighbours.
@@ -69,7 +70,7 @@ struct ForceSelf {
 
 /// Particle a's part of the pair terms, from the stage's factors.
 template <int D>
-inline ForceSelf<D> make_force_self(const ParticleSet<D>& p, const ForceFactors& f, std::size_t a) {
+inline ForceSelf<D> make_force_self(const ParticleSet<D>& p, const ForceFactors<D>& f, std::size_t a) {
   return {a, p.x[a], p.v[a], f.hinv[a], f.grad_norm[a], f.pressure_term[a],
           1.0 / (p.gamma[a] * p.gamma[a]), 1.0 + p.y[a]};
 }
@@ -90,7 +91,7 @@ struct ForceSums {
 ///   Pi_ab = -K_ab v_sig,ab / Nbar_ab (S*_a - S*_b).e_ab (dissipation.hpp). Antisymmetric in a, b
 ///   (with the pair's own signal speed), so sum nu S and sum nu eps are conserved exactly.
 template <class Physics>
-inline void force_pair(const ParticleSet<Physics::D>& p, const ForceFactors& f,
+inline void force_pair(const ParticleSet<Physics::D>& p, const ForceFactors<Physics::D>& f,
                        const DissipationParams& diss, const ForceSelf<Physics::D>& a, std::size_t b,
                        ForceSums<Physics::D>& sum) {
   constexpr int D = Physics::D;
@@ -120,7 +121,7 @@ inline void force_pair(const ParticleSet<Physics::D>& p, const ForceFactors& f,
   double vb_perp2 = 0.0;
   double vsig = 0.0;
   if constexpr (D > 1 && !Physics::Metric::is_flat) {
-    const std::vector<MetricPoint>& m = *f.metric;
+    const std::vector<LocalMetric<D>>& m = *f.metric;
     vsig = std::max(
         extreme_coordinate_signal_speed<D>(m[a.index], a.v, p.gamma[a.index], p.cs[a.index], e),
         extreme_coordinate_signal_speed<D>(m[b], vb, p.gamma[b], p.cs[b], e));

@@ -53,25 +53,6 @@ ParticleTable tabulate(const ParticleSet<D>& p) {
   return t;
 }
 
-/// The metric policy object with the scene's [metric] parameters.
-template <class Metric>
-Metric make_metric(const Scene& scene) {
-  Metric m{};
-  if constexpr (std::is_base_of_v<GaugeWave, Metric>) {
-    m.amplitude = scene.metric.amplitude;
-    m.wavelength = scene.metric.wavelength;
-  } else if constexpr (std::is_base_of_v<StaticLapse, Metric>) {
-    m.lapse_amplitude = scene.metric.lapse_amplitude;
-    m.radial_amplitude = scene.metric.radial_amplitude;
-  } else if constexpr (std::is_base_of_v<KerrSchild, Metric>) {
-    m.mass = scene.metric.mass;
-    m.spin = scene.metric.spin;
-  } else {
-    (void)scene;
-  }
-  return m;
-}
-
 inline double relative_drift(double now, double then, double scale) {
   return scale > 0.0 ? std::abs(now - then) / scale : std::abs(now - then);
 }

@@ -136,7 +136,12 @@ class Simulation {
       bool admissible = true;
       double stage_fraction = 0.0;  // the stage's time is t + stage_fraction dt
       for (int k = 0; k < rk_.stages && admissible; ++k) {
-        prepare_stage(k == 0, t_ + stage_fraction * dt);
+        // Curved metric: the previous stage's result is checked where it landed, with this
+        // stage's metric, before the recovery (prepare_stage returns false if it left the set).
+        if (!prepare_stage(k == 0, t_ + stage_fraction * dt, curved && k > 0)) {
+          admissible = false;
+          break;
+        }
         compute_derivatives<Physics>(p_, nb_, params_.dissipation, factors_, deriv_, params_.threads);
         if (k == 0) {
           if constexpr (with_K) switch_.record_signal_speeds(deriv_.vsig_min, nr);
@@ -156,6 +161,9 @@ class Simulation {
         const double b = rk_.b[static_cast<std::size_t>(k)];
         stage_fraction = b * (stage_fraction + 1.0);
         const double t_next = t_ + stage_fraction * dt;
+        const bool last_stage = k + 1 == rk_.stages;
+        (void)last_stage;
+        (void)t_next;
         int outside = 0;
 #pragma omp parallel for schedule(static) num_threads(params_.threads) reduction(+ : outside)
         for (std::size_t i = 0; i < nr; ++i) {
@@ -169,8 +177,11 @@ class Simulation {
           p_.eps[i] = a * e0_[i] + b * e_euler;
           if constexpr (curved) {
             // The admissible set depends on the position through the metric, so convexity does
-            // not carry over from the Euler steps: the combined stage is checked where it lands.
-            if (!p_.frozen[i] && !admissible_at(metric_at<Metric, D>(metric_, t_next, p_.x[i]), p_.S[i], p_.eps[i])) ++outside;
+            // not carry over from the Euler steps: each stage is checked where it lands (the last
+            // one here, the others by the next stage's metric, stage_admissible).
+            if (last_stage && !p_.frozen[i] &&
+                !admissible_at(metric_at<Metric, D>(metric_, t_next, p_.x[i]), p_.S[i], p_.eps[i]))
+              ++outside;
           }
         }
         if (outside > 0) admissible = false;
@@ -226,7 +237,7 @@ class Simulation {
       double gamma = p_.gamma[i];
       double density_factor = gamma;  // N / n
       if constexpr (curved) {
-        const MetricPoint& m = metric_points_[i];
+        const LocalMetric<D>& m = metric_points_[i];
         const double theta = coordinate_lorentz_factor<D>(m, p_.v[i]);
         if (!std::isfinite(theta)) {
           std::ostringstream msg;
@@ -401,7 +412,7 @@ class Simulation {
       double eps = p_.eps[i];
       if constexpr (curved) {
         // The flat recovery on the Eulerian variables (metric_terms.hpp).
-        const MetricPoint& m = metric_points_[i];
+        const LocalMetric<D>& m = metric_points_[i];
         N /= m.sqrt_gamma;
         S2 = spatial_norm2_upper<D>(m, p_.S[i]);
         eps = eulerian_energy<D>(m, p_.S[i], eps);
@@ -440,7 +451,7 @@ class Simulation {
           << p_.x[i].transpose() << " (t = " << t_ << ", step " << steps_ << "): N = " << p_.N[i]
           << ", S = " << p_.S[i].transpose() << ", eps = " << p_.eps[i];
       if constexpr (curved) {
-        const MetricPoint& m = metric_points_[i];
+        const LocalMetric<D>& m = metric_points_[i];
         msg << "; the Eulerian energy (eps + beta.S)/alpha = " << eulerian_energy<D>(m, p_.S[i], p_.eps[i])
             << " is below the cold limit sqrt(1 + gamma^ij S_i S_j) = "
             << std::sqrt(1.0 + spatial_norm2_upper<D>(m, p_.S[i])) << " (" << Metric::name << " metric)";
@@ -452,9 +463,14 @@ class Simulation {
     GhostBuilder<D>::copy_from_sources(p_, GhostCopy::State);
   }
 
-  void prepare_stage(bool first_stage, double stage_time) {
+  bool prepare_stage(bool first_stage, double stage_time, bool check_admissible = false) {
     prepare_density();
     update_metric(stage_time);
+    if constexpr (curved) {
+      if (check_admissible && !stage_admissible()) return false;
+    } else {
+      (void)check_admissible;
+    }
     recover_primitives();
     radius_.resize(p_.size());
     for (std::size_t i = 0; i < p_.size(); ++i) radius_[i] = Kernel::support * p_.h[i];
@@ -468,6 +484,7 @@ class Simulation {
     if constexpr (with_K) {
       if (first_stage) switch_.update(p_, nb_, params_.dissipation, dt_prev_, params_.threads);
     }
+    return true;
   }
 
   // The metric at every particle (ghosts included) at the stage's time; nothing in flat space.
@@ -480,11 +497,20 @@ class Simulation {
       (void)stage_time;
     }
   }
-  const std::vector<MetricPoint>* metric_points_or_null() const {
+  const std::vector<LocalMetric<D>>* metric_points_or_null() const {
     return curved ? &metric_points_ : nullptr;
   }
+  /// Every real particle in the admissible set at this stage's metric.
+  bool stage_admissible() const {
+    int outside = 0;
+#pragma omp parallel for schedule(static) num_threads(params_.threads) reduction(+ : outside)
+    for (std::size_t i = 0; i < p_.n_real; ++i) {
+      if (!p_.frozen[i] && !admissible_at(metric_points_[i], p_.S[i], p_.eps[i])) ++outside;
+    }
+    return outside == 0;
+  }
   /// In the admissible set at the metric m: (eps + beta.S)/alpha >= sqrt(1 + gamma^ij S_i S_j).
-  static bool admissible_at(const MetricPoint& m, const V& S, double eps) {
+  static bool admissible_at(const LocalMetric<D>& m, const V& S, double eps) {
     return eulerian_energy<D>(m, S, eps) >= std::sqrt(1.0 + spatial_norm2_upper<D>(m, S)) * (1.0 - kColdTolerance);
   }
 
@@ -505,11 +531,11 @@ class Simulation {
   SolverParams params_;
   RungeKutta rk_;
   [[no_unique_address]] Metric metric_;
-  std::vector<MetricPoint> metric_points_;  ///< curved metric: at every particle, this stage
+  std::vector<LocalMetric<D>> metric_points_;  ///< curved metric: at every particle, this stage
   ParticleSet<D> p_;
   Neighbours<D> nb_;
   GhostBuilder<D> ghosts_;
-  ForceFactors factors_;
+  ForceFactors<D> factors_;
   Derivatives<D> deriv_;
   [[no_unique_address]] std::conditional_t<with_K, DissipationSwitch<Physics>, std::monostate> switch_;
   std::vector<V> x0_;

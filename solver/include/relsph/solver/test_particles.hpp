@@ -29,7 +29,7 @@ class TestParticles {
                 const std::string& integrator)
       : metric_(metric), rk_(make_runge_kutta(integrator)), x_(x), S_(x.size()), eps_(x.size()), v_(v) {
     for (std::size_t i = 0; i < x_.size(); ++i) {
-      const MetricPoint m = point(0.0, x_[i]);
+      const LocalMetric<D> m = point(0.0, x_[i]);
       const double theta = coordinate_lorentz_factor<D>(m, v_[i]);
       if (!std::isfinite(theta)) {
         std::ostringstream msg;
@@ -51,7 +51,7 @@ class TestParticles {
 
   /// E = -u_t of particle i from its position and momentum (not from the evolved eps^).
   double energy(std::size_t i) const {
-    const MetricPoint m = point(t_, x_[i]);
+    const LocalMetric<D> m = point(t_, x_[i]);
     const V v = velocity(m, S_[i]);
     const double theta = std::sqrt(1.0 + spatial_norm2_upper<D>(m, S_[i])) / m.alpha;
     return -theta * (m.g.row(0) * four_velocity_direction<D>(v))(0);
@@ -77,7 +77,7 @@ class TestParticles {
       const double b = rk_.b[static_cast<std::size_t>(k)];
       const double t_stage = t_ + stage_fraction * dt;
       for (std::size_t i = 0; i < n; ++i) {
-        const MetricPoint m = point(t_stage, x_[i]);
+        const LocalMetric<D> m = point(t_stage, x_[i]);
         const V v = velocity(m, S_[i]);
         const double theta = std::sqrt(1.0 + spatial_norm2_upper<D>(m, S_[i])) / m.alpha;
         const auto src = metric_source<D>(m, v, theta, 1.0, 0.0);
@@ -90,7 +90,7 @@ class TestParticles {
     t_ += dt;
     ++steps_;
     for (std::size_t i = 0; i < n; ++i) {
-      const MetricPoint m = point(t_, x_[i]);
+      const LocalMetric<D> m = point(t_, x_[i]);
       v_[i] = velocity(m, S_[i]);
       if (!x_[i].allFinite() || !S_[i].allFinite() || !v_[i].allFinite()) {
         std::ostringstream msg;
@@ -102,16 +102,16 @@ class TestParticles {
   }
 
  private:
-  MetricPoint point(double t, const V& x) const {
+  LocalMetric<D> point(double t, const V& x) const {
     if constexpr (Metric::is_flat) {
       (void)t;
       (void)x;
-      return MetricPoint{};
+      return LocalMetric<D>{};
     } else {
       return metric_at<Metric, D>(metric_, t, x);
     }
   }
-  static V velocity(const MetricPoint& m, const V& S) {
+  static V velocity(const LocalMetric<D>& m, const V& S) {
     const double W = std::sqrt(1.0 + spatial_norm2_upper<D>(m, S));
     return coordinate_velocity<D>(m, S, W, 1.0);
   }

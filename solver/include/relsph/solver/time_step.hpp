@@ -40,7 +40,7 @@ double courant_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv, double c
 // land (simulation.hpp).
 template <int D>
 double admissible_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv, int threads,
-                     const std::vector<MetricPoint>* metric = nullptr) {
+                     const std::vector<LocalMetric<D>>* metric = nullptr) {
   constexpr double kappa = 0.5;
   double dt = std::numeric_limits<double>::infinity();
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(min : dt)
@@ -52,7 +52,7 @@ double admissible_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv, int t
     double sds = 0.0;
     double ds2 = 0.0;
     if (metric != nullptr) {
-      const MetricPoint& m = (*metric)[i];
+      const LocalMetric<D>& m = (*metric)[i];
       eps = eulerian_energy<D>(m, p.S[i], eps);
       deps = eulerian_energy<D>(m, deriv.dS[i], deps);
       s2 = spatial_norm2_upper<D>(m, p.S[i]);

@@ -33,6 +33,11 @@ class Reference {
 /// refused (InputError naming the scene and key).
 std::unique_ptr<Reference> make_exact_reference(const solver::Scene& scene);
 
+/// The Riemann problem of the scene made periodic on its line (two interfaces per period: left |
+/// right at initial.x0 and right | left at the ends), valid until their waves meet (refused
+/// otherwise, naming time.t_end).
+std::unique_ptr<Reference> make_periodic_riemann_reference(const solver::Scene& scene);
+
 /// The exact reference of a scene on a curved background (metric_reference.cpp): gauge_wave
 /// (a Minkowski advection profile in gauge-wave coordinates) or periodic_lapse (the hydrostatic or
 /// stationary state of the static lapse). Its W is N*/n, so W rho is the computing-frame N*.
