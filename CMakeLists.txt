@@ -14,6 +14,7 @@ option(RELSPH_BUILD_TESTS "Build the GoogleTest unit tests and register ctest su
 option(RELSPH_BUILD_BENCHMARKS "Build the Google Benchmark executable" ON)
 option(RELSPH_WITH_OPENMP "Parallelise particle loops with OpenMP" ON)
 option(RELSPH_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(RELSPH_WERROR "Treat compiler warnings as errors (on in the presets: CI builds with it)" OFF)
 
 # Installation directories (CMAKE_INSTALL_INCLUDEDIR, ...) before any target uses them.
 include(GNUInstallDirs)
@@ -21,12 +22,15 @@ include(CMakePackageConfigHelpers)
 # Scenes, baselines and report scripts of an installed relsph (app/data_dir.hpp).
 set(RELSPH_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/relsph)
 
-# Warnings are errors-to-be: the tree is kept warning-free with these flags.
+# The tree is kept warning-free with these flags; the presets (and so CI) make them errors.
 add_library(relsph_warnings INTERFACE)
 target_compile_options(relsph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                  -Wnon-virtual-dtor -Wcast-align -Wnull-dereference)
+if(RELSPH_WERROR)
+  target_compile_options(relsph_warnings INTERFACE -Werror)
+endif()
 if(RELSPH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

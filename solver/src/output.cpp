@@ -125,6 +125,10 @@ void write_particles_hdf5(const std::filesystem::path& path, const ParticleTable
       write_attribute(file.get(), "dimension", static_cast<long>(t.dimension));
       write_attribute(file.get(), "scene", attributes.scene);
       write_attribute(file.get(), "scene_name", attributes.scene_name);
+      write_attribute(file.get(), "metric", attributes.metric);
+      for (const auto& [key, value] : attributes.metric_parameters) {
+        write_attribute(file.get(), ("metric." + key).c_str(), value);
+      }
     } catch (...) {
       fs::remove(tmp, ec);
       throw;
@@ -157,6 +161,22 @@ ParticleTable read_particles_hdf5(const std::filesystem::path& path, SnapshotAtt
     if (s.ok()) check(H5Aread(s.get(), H5T_NATIVE_LONG, &attributes->steps), "steps");
     attributes->scene = read_string_attribute(file.get(), "scene");
     attributes->scene_name = read_string_attribute(file.get(), "scene_name");
+    if (H5Aexists(file.get(), "metric") > 0) attributes->metric = read_string_attribute(file.get(), "metric");
+    attributes->metric_parameters.clear();
+    const auto collect = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
+      const std::string key(name);
+      if (key.rfind("metric.", 0) == 0) static_cast<std::vector<std::string>*>(data)->push_back(key);
+      return 0;
+    };
+    std::vector<std::string> keys;
+    hsize_t index = 0;
+    check(H5Aiterate2(file.get(), H5_INDEX_NAME, H5_ITER_INC, &index, collect, &keys), "metric attributes");
+    for (const auto& key : keys) {
+      Handle attribute(H5Aopen(file.get(), key.c_str(), H5P_DEFAULT), H5Aclose);
+      double value = 0.0;
+      check(H5Aread(attribute.get(), H5T_NATIVE_DOUBLE, &value), key);
+      attributes->metric_parameters.emplace_back(key.substr(7), value);
+    }
   }
   return t;
 }

@@ -437,14 +437,9 @@ ProfileLine profile_line(const Scene& s, const Reader& r) {
 void read_metric(Scene& s, const Reader& r) {
   MetricParams& m = s.metric;
   m.type = r.choice("metric.type", "minkowski", {"minkowski", "gauge_wave", "static_lapse", "kerr_schild"});
-  const std::vector<std::pair<std::string, std::vector<std::string>>> keys{
-      {"minkowski", {}},
-      {"gauge_wave", {"amplitude", "wavelength"}},
-      {"static_lapse", {"lapse_amplitude", "radial_amplitude"}},
-      {"kerr_schild", {"mass", "spin"}}};
-  for (const auto& [type, names] : keys) {
+  for (const std::string type : {"minkowski", "gauge_wave", "static_lapse", "kerr_schild"}) {
     if (type == m.type) continue;
-    for (const auto& k : names) {
+    for (const auto& k : metric_parameter_names(type)) {
       const std::string path = "metric." + k;
       require(!r.find(path), r, path, "belongs to metric.type = '" + type + "', not '" + m.type + "'");
     }
@@ -775,6 +770,29 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
   Scene s = parse_scene(buf.str(), file.string(), overrides);
   s.file = file;
   return s;
+}
+
+const std::vector<std::string>& metric_parameter_names(const std::string& type) {
+  static const std::map<std::string, std::vector<std::string>> names{
+      {"minkowski", {}},
+      {"gauge_wave", {"amplitude", "wavelength"}},
+      {"static_lapse", {"lapse_amplitude", "radial_amplitude"}},
+      {"kerr_schild", {"mass", "spin"}}};
+  const auto it = names.find(type);
+  if (it == names.end()) throw InputError("unknown metric type '" + type + "'");
+  return it->second;
+}
+
+std::vector<std::pair<std::string, double>> metric_parameters(const MetricParams& m) {
+  const std::map<std::string, double> values{{"amplitude", m.amplitude},
+                                             {"wavelength", m.wavelength},
+                                             {"lapse_amplitude", m.lapse_amplitude},
+                                             {"radial_amplitude", m.radial_amplitude},
+                                             {"mass", m.mass},
+                                             {"spin", m.spin}};
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& key : metric_parameter_names(m.type)) out.emplace_back(key, values.at(key));
+  return out;
 }
 
 }  // namespace relsph::solver

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "relsph/solver/errors.hpp"
 #include "relsph/solver/output.hpp"
@@ -62,6 +63,8 @@ TEST(Run, WritesFinalStateSummaryAndSnapshots) {
   EXPECT_NE(attrs.scene.find("particles = 120"), std::string::npos);
   EXPECT_EQ(t.N, r.final_state.N);
   EXPECT_FALSE(t.K.empty());
+  EXPECT_EQ(attrs.metric, "minkowski");
+  EXPECT_TRUE(attrs.metric_parameters.empty());
   SnapshotAttributes snap;
   read_particles_hdf5(o.out_dir / "snapshot_0000.h5", &snap);
   EXPECT_NEAR(snap.time, 0.02, 1e-12);
@@ -73,6 +76,44 @@ TEST(Run, WritesFinalStateSummaryAndSnapshots) {
   EXPECT_TRUE(summary["conservation"].contains("baryons"));
   EXPECT_TRUE(summary["conservation"].contains("momentum"));
   EXPECT_TRUE(summary["conservation"].contains("energy"));
+}
+
+// A curved-metric run names its metric and the metric's parameters in the root attributes.
+TEST(Run, GrFilesCarryTheMetricAndItsParameters) {
+  const Scene scene = parse_scene(R"(
+[scene]
+name = "gauge_wave_attributes"
+[physics]
+gamma = "5/3"
+eta = 1.0
+[dissipation]
+scheme = "none"
+[time]
+t_end = 0.01
+[domain]
+left = "periodic"
+right = "periodic"
+[metric]
+type = "gauge_wave"
+amplitude = 0.25
+wavelength = 0.5
+[initial]
+type = "sine"
+particles = 40
+mean = 1.0
+amplitude = 0.0
+P = 1.0
+)", "gauge_wave_attributes.toml");
+  RunOptions o;
+  o.out_dir = fresh_dir("run_metric");
+  run_scene(scene, o);
+  SnapshotAttributes attrs;
+  read_particles_hdf5(o.out_dir / "final.h5", &attrs);
+  EXPECT_EQ(attrs.metric, "gauge_wave");
+  ASSERT_EQ(attrs.metric_parameters.size(), 2u);
+  std::map<std::string, double> params(attrs.metric_parameters.begin(), attrs.metric_parameters.end());
+  EXPECT_EQ(params.at("amplitude"), 0.25);
+  EXPECT_EQ(params.at("wavelength"), 0.5);
 }
 
 TEST(Run, FailedRunLeavesNoOutput) {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace relsph::solver {
@@ -53,6 +54,10 @@ struct SnapshotAttributes {
   long steps = 0;
   std::string scene;  ///< the resolved scene TOML
   std::string scene_name;
+  /// The background metric (root attribute "metric") and its parameters (root attributes
+  /// "metric.<key>", e.g. "metric.spin"); flat runs have "minkowski" and none.
+  std::string metric = "minkowski";
+  std::vector<std::pair<std::string, double>> metric_parameters;
 };
 
 /// Writes the table to `path`; the file appears only when complete.

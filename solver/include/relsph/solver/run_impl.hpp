@@ -53,6 +53,11 @@ ParticleTable tabulate(const ParticleSet<D>& p) {
   return t;
 }
 
+/// The root attributes of a particle file of this scene at (time, steps).
+inline SnapshotAttributes snapshot_attributes(const Scene& scene, double time, long steps) {
+  return {time, steps, scene.text, scene.name, scene.metric.type, metric_parameters(scene.metric)};
+}
+
 inline double relative_drift(double now, double then, double scale) {
   return scale > 0.0 ? std::abs(now - then) / scale : std::abs(now - then);
 }
@@ -138,7 +143,7 @@ RunResult run_test_particle(const Scene& scene, const RunOptions& options) {
     fs::create_directories(staging, ec);
     if (ec) throw InputError("cannot create output directory '" + staging.string() + "'");
     try {
-      write_particles_hdf5(staging / "final.h5", t, {r.time, r.steps, scene.text, scene.name});
+      write_particles_hdf5(staging / "final.h5", t, snapshot_attributes(scene, r.time, r.steps));
       std::ofstream out(staging / "summary.json");
       out << r.summary.dump(2) << '\n';
       out.close();
@@ -203,7 +208,7 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
             std::ostringstream name;
             name << "snapshot_" << std::setw(4) << std::setfill('0') << next_snapshot << ".h5";
             write_particles_hdf5(staging / name.str(), tabulate(sim.particles()),
-                                 {sim.time(), sim.steps(), scene.text, scene.name});
+                                 snapshot_attributes(scene, sim.time(), sim.steps()));
           }
           ++next_snapshot;
         }
@@ -262,7 +267,7 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
             {"eta", scene.eta}}}};
       if (writing) {
         write_particles_hdf5(staging / "final.h5", r.final_state,
-                             {r.time, r.steps, scene.text, scene.name});
+                             snapshot_attributes(scene, r.time, r.steps));
         {
           std::ofstream out(staging / "summary.json");
           out << r.summary.dump(2) << '\n';

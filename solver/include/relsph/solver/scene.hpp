@@ -133,6 +133,12 @@ struct MetricParams {
   bool flat() const { return type == "minkowski"; }
 };
 
+/// The keys of [metric] that each metric type takes (read by the scene parser; written as the
+/// "metric.<key>" attributes of the particle files).
+const std::vector<std::string>& metric_parameter_names(const std::string& type);
+/// The active metric's parameters, (key, value) in metric_parameter_names order.
+std::vector<std::pair<std::string, double>> metric_parameters(const MetricParams& metric);
+
 struct Scene {
   std::filesystem::path file;
   std::string origin;  ///< what messages call the scene: its file, or the origin given to parse_scene
