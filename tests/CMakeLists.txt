@@ -69,6 +69,29 @@ target_compile_definitions(relsph_score_tests PRIVATE
   RELSPH_SCENE_DIR="${PROJECT_SOURCE_DIR}/verification/scenes" RELSPH_BINARY="$<TARGET_FILE:relsph>")
 add_dependencies(relsph_score_tests relsph)
 gtest_discover_tests(relsph_score_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# Another code's ladders as data (verification/external/athena): relsph score on the committed
+# Athena++ CSV files must give the L1 values and orders of athena_ladders.json to 1e-9 relative,
+# and so must the independent Python L1 (relsph_exact) when the module is built (seconds).
+set(relsph_athena_env "PYTHONDONTWRITEBYTECODE=1")
+set(relsph_athena_args "")
+if(TARGET relsph_exact_python)
+  set(relsph_athena_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+  set(relsph_athena_args --require-python)
+endif()
+add_test(NAME external.athena_ladders
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external/test_athena_ladders.py
+                 --relsph $<TARGET_FILE:relsph> --work ${PROJECT_BINARY_DIR}/tests/external_athena
+                 ${relsph_athena_args})
+set_tests_properties(external.athena_ladders PROPERTIES LABELS unit TIMEOUT 120
+                     ENVIRONMENT "${relsph_athena_env}")
+# The report script on broken metrics (failed runs, NaN and null values, no orders, a time to
+# error not reached) from a real quick ladder of one scene, and the Athena++ points (seconds).
+add_test(NAME report.broken_metrics
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report_robust.py
+                 --relsph $<TARGET_FILE:relsph> --work ${PROJECT_BINARY_DIR}/tests/report_robust
+                 --external ${PROJECT_SOURCE_DIR}/verification/external/athena/athena_ladders.json)
+set_tests_properties(report.broken_metrics PROPERTIES LABELS unit TIMEOUT 300
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 # Gate tests run real ladders (tens of seconds): label `verification`.
 add_executable(relsph_gate_tests unit/verification/test_gates.cpp)
 target_link_libraries(relsph_gate_tests PRIVATE relsph::verification GTest::gtest_main relsph_warnings)
