@@ -91,7 +91,8 @@ def failed_runs(metrics):
 
 # ---- other codes' ladders (data files) -----------------------------------------------------------
 
-DEFAULT_EXTERNAL = [Path(__file__).resolve().parent.parent / "verification/external/athena/athena_ladders.json"]
+DATA_DIR = Path(__file__).resolve().parent.parent  # the source tree, or <prefix>/share/relsph
+DEFAULT_EXTERNAL = [DATA_DIR / "verification/external/athena/athena_ladders.json"]
 
 
 def load_external(paths):
@@ -404,7 +405,11 @@ def external_note(external_rows_):
     files = []
     for _name, label, path, data, _ladder, _run in external_rows_:
         prov = data.get("provenance") or {}
-        text = f"{label}: `{path.name}` ({prov.get('code', data.get('code', ''))} {str(prov.get('commit', ''))[:12]})"
+        try:
+            shown = path.resolve().relative_to(DATA_DIR)
+        except ValueError:
+            shown = path
+        text = f"{label}: `{shown}` ({prov.get('code', data.get('code', ''))} {str(prov.get('commit', ''))[:12]})"
         if text not in files:
             files.append(text)
     return ("Squares (dashed, open) in the figure: other codes' ladders of the same scenes from data files, "

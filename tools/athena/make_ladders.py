@@ -2,12 +2,13 @@
 """Score the committed Athena++ CSV files with `relsph score`, check them against the
 independent Python L1, and write verification/external/athena/athena_ladders.json.
 
-usage: make_ladders.py --relsph BIN --timings TIMINGS.json --provenance PROVENANCE.json
+usage: make_ladders.py --relsph BIN --timings TIMINGS.json [--provenance PROVENANCE.json]
                        [--report-root DIR]
 
 TIMINGS.json: run_ladder.py's wall times (median of the repeats is the run's wall time).
 PROVENANCE.json: the fields of the "provenance" object (Athena++ commit, configure line,
-compiler, machine, ...), copied as they are. --report-root DIR: also write relsph score's
+compiler, machine, ...), copied as they are; by default those of the existing
+athena_ladders.json. --report-root DIR: also write relsph score's
 report of each scene to DIR/SCENE. Needs PYTHONPATH=BUILD/python (relsph_exact).
 """
 import json
@@ -30,7 +31,10 @@ def option(args, name, default=None):
 def main(argv):
     relsph = option(argv, "--relsph")
     timings = json.loads(Path(option(argv, "--timings")).read_text())
-    provenance = json.loads(Path(option(argv, "--provenance")).read_text())
+    if option(argv, "--provenance"):
+        provenance = json.loads(Path(option(argv, "--provenance")).read_text())
+    else:  # the provenance of the ladders file being rewritten
+        provenance = json.loads((al.DATA / "athena_ladders.json").read_text())["provenance"]
     report_root = option(argv, "--report-root")
     out = {"format": "relsph external ladders, version 1",
            "code": "Athena++",
