@@ -165,6 +165,13 @@ class Simulation {
         (void)last_stage;
         (void)t_next;
         int outside = 0;
+        if constexpr (curved) {
+          if (last_stage) {
+            landed_metric_.resize(nr);
+            landed_x_.resize(nr);
+            landed_time_ = t_next;
+          }
+        }
 #pragma omp parallel for schedule(static) num_threads(params_.threads) reduction(+ : outside)
         for (std::size_t i = 0; i < nr; ++i) {
           const V s_euler = p_.S[i] + dt * deriv_.dS[i];
@@ -179,9 +186,11 @@ class Simulation {
             // The admissible set depends on the position through the metric, so convexity does
             // not carry over from the Euler steps: each stage is checked where it lands (the last
             // one here, the others by the next stage's metric, stage_admissible).
-            if (last_stage && !p_.frozen[i] &&
-                !admissible_at(metric_at<Metric, D>(metric_, t_next, p_.x[i]), p_.S[i], p_.eps[i]))
-              ++outside;
+            if (last_stage) {
+              landed_metric_[i] = metric_at<Metric, D>(metric_, t_next, p_.x[i]);
+              landed_x_[i] = p_.x[i];
+              if (!p_.frozen[i] && !admissible_at(landed_metric_[i], p_.S[i], p_.eps[i])) ++outside;
+            }
           }
         }
         if (outside > 0) admissible = false;
@@ -491,8 +500,18 @@ class Simulation {
   void update_metric(double stage_time) {
     if constexpr (curved) {
       metric_points_.resize(p_.size());
+      // The last stage of a step evaluated the metric where the particles landed (the
+      // admissibility check): the next step's first stage reuses it where (t, x) are the same.
+      const bool landed = stage_time == landed_time_;
+      const std::size_t cached = landed ? landed_x_.size() : 0;
 #pragma omp parallel for schedule(static) num_threads(params_.threads)
-      for (std::size_t i = 0; i < p_.size(); ++i) metric_points_[i] = metric_at<Metric, D>(metric_, stage_time, p_.x[i]);
+      for (std::size_t i = 0; i < p_.size(); ++i) {
+        if (i < cached && p_.x[i] == landed_x_[i]) {
+          metric_points_[i] = landed_metric_[i];
+        } else {
+          metric_points_[i] = metric_at<Metric, D>(metric_, stage_time, p_.x[i]);
+        }
+      }
     } else {
       (void)stage_time;
     }
@@ -532,6 +551,9 @@ class Simulation {
   RungeKutta rk_;
   [[no_unique_address]] Metric metric_;
   std::vector<LocalMetric<D>> metric_points_;  ///< curved metric: at every particle, this stage
+  std::vector<LocalMetric<D>> landed_metric_;  ///< curved metric: at the real particles after the last stage
+  std::vector<V> landed_x_;                    ///< where landed_metric_ was evaluated
+  double landed_time_ = std::numeric_limits<double>::quiet_NaN();  ///< and when
   ParticleSet<D> p_;
   Neighbours<D> nb_;
   GhostBuilder<D> ghosts_;
