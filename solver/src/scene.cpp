@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <system_error>
 
 #include "relsph/solver/errors.hpp"
 
@@ -224,6 +225,17 @@ bool matches(const toml::node& node, Kind kind) {
   return false;
 }
 
+// NaN and infinities are valid TOML but no scene key takes them: tables are checked key by key.
+bool finite_numbers(const toml::node& node) {
+  if (const auto* f = node.as_floating_point()) return std::isfinite(f->get());
+  if (const toml::array* a = node.as_array()) {
+    for (const auto& e : *a) {
+      if (!e.is_table() && !finite_numbers(e)) return false;
+    }
+  }
+  return true;
+}
+
 void validate(const toml::table& t, const Schema& schema, const std::string& prefix,
               const std::string& origin) {
   for (const auto& [k, node] : t) {
@@ -232,11 +244,14 @@ void validate(const toml::table& t, const Schema& schema, const std::string& pre
     if (it == schema.end()) {
       std::string known;
       for (const auto& [name, spec] : schema) known += (known.empty() ? "" : ", ") + name;
-      throw InputError(origin + ": unknown key '" + key + "' (known here: " + known + ")");
+      throw InputError(origin + ": unknown key '" + key + "' = " + render(node) + " (known here: " + known + ")");
     }
     if (!matches(node, it->second.kind)) {
       throw InputError(origin + ": key '" + key + "' = " + render(node) + " must be " +
                        kind_name(it->second.kind));
+    }
+    if (!finite_numbers(node)) {
+      throw InputError(origin + ": key '" + key + "' = " + render(node) + ": must be finite (NaN and infinities are not scene values)");
     }
     if (it->second.kind == Kind::Table) {
       validate(*node.as_table(), *it->second.sub, key, origin);
@@ -274,7 +289,7 @@ void apply_override(toml::table& root, const std::string& spec, const std::strin
   std::stringstream ss(path_text);
   for (std::string part; std::getline(ss, part, '.');) path.push_back(part);
   if (path.size() < 2 || schema_key(path) == nullptr) {
-    throw InputError(origin + ": override of unknown key '" + path_text + "'");
+    throw InputError(origin + ": override of unknown key '" + path_text + "' = " + value_text);
   }
   toml::table parsed;
   try {
@@ -343,14 +358,23 @@ class Reader {
     const toml::node* n = find(path);
     if (!n) return fallback;
     if (n->is_number()) return n->value<double>().value();
+    // "a" or "a/b" with a and b finite numbers written out in full (no trailing text).
     const std::string text(n->value<std::string>().value());
+    const auto whole = [&](const std::string& part, double& out) {
+      const char* begin = part.data();
+      const char* end = begin + part.size();
+      const auto [ptr, ec] = std::from_chars(begin, end, out);
+      return !part.empty() && ec == std::errc() && ptr == end && std::isfinite(out);
+    };
     const auto slash = text.find('/');
-    try {
-      if (slash == std::string::npos) return std::stod(text);
-      return std::stod(text.substr(0, slash)) / std::stod(text.substr(slash + 1));
-    } catch (const std::exception&) {
-      fail(path, "is not a number or fraction");
-    }
+    double num = 0.0;
+    double den = 1.0;
+    const bool ok = slash == std::string::npos
+                        ? whole(text, num)
+                        : whole(text.substr(0, slash), num) && whole(text.substr(slash + 1), den);
+    if (!ok) fail(path, "is not a number or a fraction of two finite numbers like \"5/3\"");
+    if (den == 0.0) fail(path, "divides by zero");
+    return num / den;
   }
   std::vector<double> numbers(const std::string& path) const {
     std::vector<double> out;
@@ -430,6 +454,51 @@ ProfileLine profile_line(const Scene& s, const Reader& r) {
   line.max = 2.0 * std::numbers::pi / kn;
   line.periodic = true;
   return line;
+}
+
+// [initial]: each set-up type reads its own keys (build_scene); a key of another type would be
+// silently ignored, so it is an error naming the key, the type it belongs to and this one. The
+// placement keys serve every SPH set-up; test particles take none of them.
+void check_initial_keys(const Reader& r, const std::string& type) {
+  static const std::vector<std::string> placement{"type", "particles", "placement", "lattice", "waves", "rows",
+                                                  "nu_exponent", "jitter", "seed", "thermal"};
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> own{
+      {"riemann", {"x0", "left", "right", "smoothing"}},
+      {"sine", {"density", "P", "v", "mean", "amplitude"}},
+      {"square", {"density", "P", "v", "inside", "outside", "x_lo", "x_hi"}},
+      {"wall_inflow", {"N", "P", "lorentz"}},
+      {"simple_wave", {"rho_ref", "p_ref", "v_max"}},
+      {"pulse", {"rho_ref", "K", "alpha", "L"}},
+      {"vortex", {"rho_ref", "K", "strength", "boost", "centre"}},
+      {"noh", {"N", "P", "v", "geometry"}},
+      {"stationary", {"rho_ref", "K", "ux"}},
+      {"test_particle", {"type", "particles", "position", "velocity"}}};
+  const auto contains = [](const std::vector<std::string>& names, const std::string& k) {
+    for (const auto& n : names) {
+      if (n == k) return true;
+    }
+    return false;
+  };
+  const toml::table* initial = r.find("initial") ? r.find("initial")->as_table() : nullptr;
+  if (!initial) return;
+  for (const auto& [k_view, node] : *initial) {
+    const std::string k(k_view.str());
+    bool allowed = type != "test_particle" && contains(placement, k);
+    std::string owners;
+    for (const auto& [t, names] : own) {
+      if (!contains(names, k)) continue;
+      if (t == type) allowed = true;
+      owners += (owners.empty() ? "'" : ", '") + t + "'";
+    }
+    if (allowed) continue;
+    if (owners.empty()) {
+      r.fail("initial." + k, "is not a key of initial.type = '" + type +
+                                 "' (it places SPH particles; a test particle takes initial.position, "
+                                 "initial.velocity and initial.particles only)");
+    }
+    r.fail("initial." + k, "is not a key of initial.type = '" + type + "' (it belongs to initial.type = " +
+                               owners + ")");
+  }
 }
 
 // [metric]: each metric type takes its own keys; keys of another metric (or any metric key in a
@@ -548,7 +617,7 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
   s.cfl = r.number("time.cfl", 0.3);
   require(s.cfl > 0.0 && s.cfl <= 4.0, r, "time.cfl", "must lie in (0, 4]");
   s.t_end = r.required_number("time.t_end");
-  require(s.t_end > 0.0, r, "time.t_end", "must be > 0");
+  require(s.t_end > 0.0 && std::isfinite(s.t_end), r, "time.t_end", "must be finite and > 0");
   s.snapshots = r.numbers("time.snapshots");
   for (double t : s.snapshots) {
     require(t > 0.0 && t < s.t_end, r, "time.snapshots", "times must lie in (0, t_end)");
@@ -585,6 +654,7 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
                                            "pulse", "vortex", "noh", "stationary", "test_particle"});
   require(s.dimension > 1 || (in.type != "vortex" && in.type != "noh"), r, "initial.type",
           "is a 2-D/3-D set-up (physics.dimension = 1)");
+  check_initial_keys(r, in.type);
   in.particles = r.integer("initial.particles", 0);
   // Test particles: the resolution divides time.dt (one particle, no SPH sums).
   if (in.type == "test_particle") {
@@ -645,6 +715,7 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
     if (in.type == "sine") {
       in.mean = r.required_number("initial.mean");
       in.amplitude = r.required_number("initial.amplitude");
+      require(in.mean > 0.0, r, "initial.mean", "the mean density must be > 0");
       require(std::abs(in.amplitude) < in.mean, r, "initial.amplitude",
               "must be smaller than initial.mean");
     } else {
@@ -762,6 +833,12 @@ Scene parse_scene(const std::string& text, const std::string& origin,
     std::ostringstream msg;
     msg << origin << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
         << e.description();
+    // The offending line itself, which names the key and the value.
+    std::istringstream lines(text);
+    std::string line;
+    for (std::size_t k = 0; k < e.source().begin.line && std::getline(lines, line); ++k) {
+    }
+    if (e.source().begin.line > 0 && !line.empty()) msg << " (in: " << line << ")";
     throw InputError(msg.str());
   }
   return build_scene(std::move(root), origin, overrides);

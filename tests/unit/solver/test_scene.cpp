@@ -54,6 +54,44 @@ TEST(Scene, UnknownKeysAreErrorsNamingFileAndKey) {
   EXPECT_NE(e2.find("physics.gama"), std::string::npos) << e2;
 }
 
+TEST(Scene, NonFiniteNumbersAreErrors) {
+  for (const char* v : {"inf", "-inf", "nan"}) {
+    const std::string e = error_of(kScene, {std::string("time.t_end=") + v});
+    EXPECT_NE(e.find("key 'time.t_end' = " + std::string(v)), std::string::npos) << e;
+    EXPECT_NE(e.find("finite"), std::string::npos) << e;
+  }
+  const std::string e = error_of(kScene, {"dissipation.K_max=inf"});  // unbounded key, still refused
+  EXPECT_NE(e.find("dissipation.K_max"), std::string::npos) << e;
+  EXPECT_NE(error_of(kScene, {"verify.full=[100, nan]"}).find("verify.full"), std::string::npos);
+}
+
+TEST(Scene, FractionsAreParsedWhole) {
+  for (const char* g : {"\"5/3x\"", "\"5//3\"", "\"/3\"", "\"1/\"", "\"inf/1\"", "\"\"", "\" 5/3\""}) {
+    const std::string e = error_of(kScene, {std::string("physics.gamma=") + g});
+    EXPECT_NE(e.find("physics.gamma"), std::string::npos) << g << ": " << e;
+  }
+  EXPECT_NE(error_of(kScene, {"physics.gamma=\"5/0\""}).find("divides by zero"), std::string::npos);
+  EXPECT_NEAR(parse_scene(kScene, "scene.toml", {"physics.gamma=\"5/3\""}).gamma, 5.0 / 3.0, 1e-15);
+}
+
+TEST(Scene, KeysOfAnotherSetUpTypeAreErrors) {
+  const std::string e = error_of(kScene, {"initial.lorentz=5"});
+  EXPECT_NE(e.find("scene.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'initial.lorentz' = 5"), std::string::npos) << e;
+  EXPECT_NE(e.find("initial.type = 'riemann'"), std::string::npos) << e;
+  EXPECT_NE(e.find("'wall_inflow'"), std::string::npos) << e;
+  EXPECT_NE(error_of(kScene, {"initial.position=[0.5]"}).find("'test_particle'"), std::string::npos);
+  // Keys of several types name them all; the placement keys serve every SPH set-up.
+  EXPECT_NE(error_of(kScene, {"initial.P=1"}).find("'sine', 'square', 'wall_inflow', 'noh'"), std::string::npos);
+  EXPECT_EQ(error_of(kScene, {"initial.thermal=entropy", "initial.seed=3", "initial.nu_exponent=0.2"}), "");
+}
+
+TEST(Scene, MalformedTomlQuotesTheLine) {
+  const std::string e = error_of(std::string(kScene) + "[dissipation]\nK_max == 2\n");
+  EXPECT_NE(e.find("scene.toml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("(in: K_max == 2)"), std::string::npos) << e;
+}
+
 TEST(Scene, BadValuesNameTheKeyAndValue) {
   const std::string e = error_of(kScene, {"physics.kernel=quintic"});
   EXPECT_NE(e.find("physics.kernel"), std::string::npos) << e;
