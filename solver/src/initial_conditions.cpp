@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -362,20 +363,39 @@ double estimated_particles(const Scene& scene, long count) {
   return n;
 }
 
+namespace {
+// The memory this process may use: the physical memory, or less under a cgroup (v2 or v1) limit.
+double usable_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page = sysconf(_SC_PAGE_SIZE);
+  double have = pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+  for (const char* file : {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"}) {
+    std::ifstream in(file);
+    double limit = 0.0;
+    if (in >> limit && limit > 0.0 && (have == 0.0 || limit < have)) have = limit;  // "max" fails to read
+  }
+  return have;
+}
+}  // namespace
+
 void check_memory(const Scene& scene, long count) {
   // Bytes per real particle with its ghosts and neighbour lists, as measured (maximum resident
   // size over particles): 1.0 kB in 2-D (sine_advection_2d at 5e5 particles), 2.0 kB in 3-D
   // (shocktube_mild_3d at 4.4e4, a thin periodic box, so many ghosts); 1-D well below 600 B.
   const double per_particle = scene.dimension == 1 ? 600.0 : scene.dimension == 2 ? 1200.0 : 2000.0;
-  const double need = estimated_particles(scene, count) * per_particle;
-  const long pages = sysconf(_SC_PHYS_PAGES);
-  const long page = sysconf(_SC_PAGE_SIZE);
-  const double have = pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
-  if (have > 0.0 && need > 0.8 * have) {
+  const double particles = estimated_particles(scene, count);
+  const double need = particles * per_particle;
+  const double have = usable_memory_bytes();
+  if (!(need <= 0.8 * have) && have > 0.0) {
     std::ostringstream msg;
-    msg << scene.origin << ": resolution " << count << " needs about " << need / 1e9 << " GB ("
-        << estimated_particles(scene, count) << " particles), more than 80 % of this machine's "
-        << have / 1e9 << " GB; choose a lower resolution (--particles or initial.particles)";
+    msg << scene.origin << ": ";
+    if (count == scene.initial.particles) {
+      msg << "key 'initial.particles' = " << count;
+    } else {
+      msg << "resolution " << count << " (--particles = " << count << ", or a [verify] ladder)";
+    }
+    msg << ": needs about " << need / 1e9 << " GB (" << particles << " particles), more than 80 % of the "
+        << have / 1e9 << " GB this machine offers; choose a lower resolution (--particles or initial.particles)";
     throw InputError(msg.str());
   }
 }

@@ -76,6 +76,15 @@ RunResult run_test_particle(const Scene& scene, const RunOptions& options) {
   const double E0 = tp.energy(0);
   const double L0 = tp.angular_momentum(0);
   const double dt = scene.dt / static_cast<double>(count);
+  if (!(scene.t_end / dt <= static_cast<double>(scene.max_steps) + 0.5)) {
+    // Checked in floating point first: the step count of a huge resolution overflows a long.
+    std::ostringstream msg;
+    msg << scene.origin << ": resolution " << count
+        << (options.particles > 0 ? " (--particles = " : " (key 'initial.particles' = ") << count
+        << "): time.t_end / (time.dt / " << count << ") = " << scene.t_end / dt
+        << " steps exceed time.max_steps = " << scene.max_steps;
+    throw InputError(msg.str());
+  }
   const long steps = std::lround(scene.t_end / dt);
   if (std::abs(static_cast<double>(steps) * dt - scene.t_end) > 1e-9 * scene.t_end) {
     std::ostringstream msg;
@@ -134,6 +143,7 @@ RunResult run_test_particle(const Scene& scene, const RunOptions& options) {
   if (!options.out_dir.empty()) {
     const fs::path staging = options.out_dir / ".run.partial";
     std::error_code ec;
+    const bool out_existed = fs::exists(options.out_dir, ec);
     fs::remove_all(staging, ec);
     fs::create_directories(staging, ec);
     if (ec) throw InputError("cannot create output directory '" + staging.string() + "'");
@@ -152,6 +162,7 @@ RunResult run_test_particle(const Scene& scene, const RunOptions& options) {
       fs::remove_all(staging, ec);
     } catch (...) {
       fs::remove_all(staging, ec);
+      if (!out_existed) fs::remove(options.out_dir, ec);  // a directory this run made, still empty
       throw;
     }
   }
@@ -175,6 +186,7 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
     const bool writing = !options.out_dir.empty();
     const fs::path staging = writing ? options.out_dir / ".run.partial" : fs::path();
     std::error_code ec;
+    const bool out_existed = writing && fs::exists(options.out_dir, ec);
     if (writing) {
       fs::remove_all(staging, ec);
       fs::create_directories(staging, ec);
@@ -279,6 +291,7 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
       return r;
     } catch (...) {
       if (writing) fs::remove_all(staging, ec);
+      if (writing && !out_existed) fs::remove(options.out_dir, ec);  // made by this run, still empty
       throw;
     }
   }
