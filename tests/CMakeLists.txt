@@ -108,6 +108,21 @@ add_test(NAME verify.report
                  --report ${PROJECT_BINARY_DIR}/verification/report_check)
 set_tests_properties(verify.report PROPERTIES LABELS verification TIMEOUT 600)
 
+# Fuzz test of the scene parser and the command line (issue 11): several hundred scene files and
+# flag sets made with a fixed seed from verification/scenes, each refused with exit status 2, a
+# message naming file, key and value, and no output (tests/fuzz; pytest, about 30 s on 2 cores).
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest"
+                RESULT_VARIABLE relsph_fuzz_pytest_missing OUTPUT_QUIET ERROR_QUIET)
+if(relsph_fuzz_pytest_missing)
+  message(STATUS "relsph: ${Python3_EXECUTABLE} has no pytest: fuzz.bad_input is not registered "
+                 "(apt-get install python3-pytest)")
+else()
+  add_test(NAME fuzz.bad_input
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+  set_tests_properties(fuzz.bad_input PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT
+    "RELSPH_CLI=$<TARGET_FILE:relsph>;RELSPH_SCENE_DIR=${PROJECT_SOURCE_DIR}/verification/scenes;PYTHONDONTWRITEBYTECODE=1")
+endif()
+
 # Installation (label unit, seconds): `cmake --install` of this build tree into a temporary
 # prefix (fixture install.setup, removed by install.cleanup), then from outside the source tree
 # a project using find_package(relsph) (tests/consumer), the installed `relsph verify` and its
