@@ -29,6 +29,8 @@ target_compile_options(relsph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 if(RELSPH_WERROR)
   target_compile_options(relsph_warnings INTERFACE -Werror)
 endif()
+# (The asan preset leaves RELSPH_WERROR off: with -fsanitize, GCC 12 reports false
+# -Wmaybe-uninitialized warnings inside <regex>; the release build is the warnings gate.)
 if(RELSPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

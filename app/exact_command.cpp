@@ -85,8 +85,9 @@ struct Grid {
     cmd->add_option("--xmin", xmin, "left end of the sampled interval")->capture_default_str();
     cmd->add_option("--xmax", xmax, "right end of the sampled interval")->capture_default_str();
     cmd->add_option("--points", points, "number of points (cell centres)")->capture_default_str();
-    cmd->add_flag("--cell-average", cell_average, "exact averages over each cell instead of "
-                                                   "point values at the centres");
+    cmd->add_flag("--cell-average", cell_average,
+                  "exact averages over each cell instead of "
+                  "point values at the centres");
   }
   void validate() const {
     if (!(xmax > xmin)) throw UsageError("--xmax must exceed --xmin");
@@ -155,8 +156,8 @@ json star_json(const ex::RiemannSolver& rs) {
          {"W_left_star", s.W_left},
          {"W_right_star", s.W_right},
          {"eos", rs.eos().name()},
-         {"waves", json::array({wave_json(rs.left_wave(), "left"),
-                                wave_json(rs.right_wave(), "right")})}};
+         {"waves",
+          json::array({wave_json(rs.left_wave(), "left"), wave_json(rs.right_wave(), "right")})}};
   if (rs.vacuum()) {
     j["vacuum_edges"] = {rs.vacuum_left_edge(), rs.vacuum_right_edge()};
   } else {
@@ -191,7 +192,8 @@ void add_state_options(CLI::App* cmd, RiemannOptions& o) {
   cmd->add_option("--left", o.left, "left state RHO,P,VX[,VT] (VX may be W=<Lorentz factor>)")
       ->required();
   cmd->add_option("--right", o.right, "right state RHO,P,VX[,VT]")->required();
-  cmd->add_option("--gamma", o.gamma, "adiabatic index (ideal gas), e.g. 5/3")->capture_default_str();
+  cmd->add_option("--gamma", o.gamma, "adiabatic index (ideal gas), e.g. 5/3")
+      ->capture_default_str();
   cmd->add_option("--eos", o.eos, "equation of state")
       ->check(CLI::IsMember({"ideal", "taub-mathews"}))
       ->capture_default_str();
@@ -246,7 +248,8 @@ void run_simple_wave(const SimpleWaveOptions& o) {
   parse_time(o.t, t);
   if (o.t_fraction >= 0.0) t = o.t_fraction * w.breaking_time();
   if (o.info) {
-    write_json(o.out, json{{"j_minus", w.j_minus()}, {"breaking_time", w.breaking_time()},
+    write_json(o.out, json{{"j_minus", w.j_minus()},
+                           {"breaking_time", w.breaking_time()},
                            {"profile", o.profile}});
     return;
   }
@@ -371,7 +374,8 @@ void run_problems(const ProblemsOptions& o) {
   for (const RiemannProblem& pr : riemann) {
     const ex::RiemannSolver rs(std::make_shared<ex::IdealGas>(pr.gamma), pr.left, pr.right);
     const fs::path csv = fs::path(o.out) / (std::string(pr.name) + ".csv");
-    write_profile(csv.string(), grid, [&](int i) { return rs.sample((grid.centre(i) - 0.5) / pr.t); });
+    write_profile(csv.string(), grid,
+                  [&](int i) { return rs.sample((grid.centre(i) - 0.5) / pr.t); });
     json star = star_json(rs);
     star["left"] = {pr.left.rho, pr.left.p, pr.left.vx, pr.left.vt};
     star["right"] = {pr.right.rho, pr.right.p, pr.right.vx, pr.right.vt};
@@ -443,8 +447,9 @@ void register_exact_command(CLI::App& parent) {
 
   auto sw = std::make_shared<SimpleWaveOptions>();
   CLI::App* w = exact->add_subcommand("simple-wave", "relativistic simple wave (CSV)");
-  w->add_option("--profile", sw->profile, "bump: periodic sin^2 velocity bump; pulse: Zhang & "
-                                          "MacFadyen isentropic pulse")
+  w->add_option("--profile", sw->profile,
+                "bump: periodic sin^2 velocity bump; pulse: Zhang & "
+                "MacFadyen isentropic pulse")
       ->check(CLI::IsMember({"bump", "pulse"}))
       ->capture_default_str();
   w->add_option("--gamma", sw->gamma, "adiabatic index")->capture_default_str();
@@ -473,8 +478,9 @@ void register_exact_command(CLI::App& parent) {
 
   auto adv = std::make_shared<AdvectionOptions>();
   CLI::App* a = exact->add_subcommand("advection", "advected sine or square wave (CSV)");
-  a->add_option("--profile", adv->profile, "sine: n = 1 + 0.5 sin 2 pi x; square: n = 4 on "
-                                           "[0.25, 0.75), 1 elsewhere")
+  a->add_option("--profile", adv->profile,
+                "sine: n = 1 + 0.5 sin 2 pi x; square: n = 4 on "
+                "[0.25, 0.75), 1 elsewhere")
       ->check(CLI::IsMember({"sine", "square"}))
       ->capture_default_str();
   a->add_option("--v", adv->v, "advection velocity")->capture_default_str();

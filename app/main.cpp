@@ -15,8 +15,9 @@
 #include "verify_command.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"relsph: special-relativistic SPH with exact reference solutions and a "
-               "verification harness"};
+  CLI::App app{
+      "relsph: special-relativistic SPH with exact reference solutions and a "
+      "verification harness"};
   app.require_subcommand(1);
   relsph::app::register_exact_command(app);
   relsph::app::register_run_command(app);
@@ -45,8 +46,9 @@ int main(int argc, char** argv) {
     std::cerr << "relsph: numerical failure: " << e.what() << '\n';
     return 3;
   } catch (const std::bad_alloc&) {
-    std::cerr << "relsph: out of memory: the run needs more memory than this machine offers; choose a "
-                 "lower resolution (--particles or initial.particles)\n";
+    std::cerr
+        << "relsph: out of memory: the run needs more memory than this machine offers; choose a "
+           "lower resolution (--particles or initial.particles)\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "relsph: error: " << e.what() << '\n';

@@ -3,9 +3,9 @@
 
 #include <charconv>
 #include <iostream>
-#include <system_error>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "cli_support.hpp"
@@ -32,7 +32,8 @@ void run(const RunCommandOptions& o) {
     return;
   }
   if (o.scene.empty()) throw UsageError("run: a SCENE.toml is required");
-  if (o.threads < 1) throw UsageError("--threads = " + std::to_string(o.threads) + ": must be >= 1");
+  if (o.threads < 1)
+    throw UsageError("--threads = " + std::to_string(o.threads) + ": must be >= 1");
   solver::Scene scene;
   try {
     scene = solver::load_scene(o.scene, o.overrides);
@@ -52,14 +53,16 @@ void run(const RunCommandOptions& o) {
     }
     const long least = scene.initial.type == "test_particle" ? 1 : 2;
     if (particles < least) {
-      throw UsageError(o.scene + ": --particles = " + o.particles + ": must be >= " + std::to_string(least) +
-                       (least == 1 ? " (the divisor of time.dt for test particles)" : " (the particle number)"));
+      throw UsageError(
+          o.scene + ": --particles = " + o.particles + ": must be >= " + std::to_string(least) +
+          (least == 1 ? " (the divisor of time.dt for test particles)" : " (the particle number)"));
     }
   }
   solver::RunOptions options;
   options.particles = particles;
   options.threads = o.threads;
-  options.out_dir = o.out.empty() ? std::filesystem::path("runs") / scene.name : std::filesystem::path(o.out);
+  options.out_dir =
+      o.out.empty() ? std::filesystem::path("runs") / scene.name : std::filesystem::path(o.out);
   solver::RunResult r;
   try {
     r = solver::run_scene(scene, options);
@@ -77,7 +80,8 @@ void register_run_command(CLI::App& parent) {
   auto o = std::make_shared<RunCommandOptions>();
   CLI::App* cmd = parent.add_subcommand("run", "run one scene with the SR-SPH solver");
   cmd->add_option("scene", o->scene, "scene file (TOML)");
-  CLI::Option* particles = cmd->add_option("--particles", o->particles, "total particle number (default: the scene's)");
+  CLI::Option* particles =
+      cmd->add_option("--particles", o->particles, "total particle number (default: the scene's)");
   cmd->add_option("--set", o->overrides, "override a scene key: section.key=value (repeatable)");
   cmd->add_option("--out", o->out, "output directory (default: runs/<scene name>)");
   cmd->add_option("--threads", o->threads, "OpenMP threads")->capture_default_str();

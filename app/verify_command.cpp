@@ -30,7 +30,8 @@ void register_verify_command(CLI::App& parent, int& exit_status) {
   auto scene_dir = std::make_shared<std::string>();
   auto baseline = std::make_shared<std::string>();
   auto data_dir = std::make_shared<std::string>();
-  CLI::App* cmd = parent.add_subcommand("verify", "run the verification suite and write its report");
+  CLI::App* cmd =
+      parent.add_subcommand("verify", "run the verification suite and write its report");
   cmd->add_option("--tier", o->tier, "quick (short ladders, CI) or full (>= 4 resolutions)")
       ->check(CLI::IsMember({"quick", "full"}))
       ->capture_default_str();
@@ -40,8 +41,9 @@ void register_verify_command(CLI::App& parent, int& exit_status) {
   cmd->add_option("--scenes", *scenes, "comma-separated scene names (default: all)");
   cmd->add_option("--jobs", o->jobs, "parallel runs (default: the number of cores)");
   CLI::Option* report_option =
-      cmd->add_option("--report", o->report_dir, "report directory (stress suite: DIR/stress with --suite all, "
-                                                 "report/stress with --suite stress)")
+      cmd->add_option("--report", o->report_dir,
+                      "report directory (stress suite: DIR/stress with --suite all, "
+                      "report/stress with --suite stress)")
           ->capture_default_str();
   cmd->add_option("--data-dir", *data_dir,
                   "scenes, baselines and report scripts, laid out as the source tree (default: the "
@@ -52,8 +54,9 @@ void register_verify_command(CLI::App& parent, int& exit_status) {
                   "regression baseline (default: DATA/verification/baseline.json, "
                   "DATA/verification/stress/baseline.json)");
   cmd->add_flag("--force", o->force, "rerun even where a cached run matches");
-  cmd->add_flag("--bless", o->bless,
-                "write the regression baseline from this run (with --suite all: the standard suite's only)");
+  cmd->add_flag(
+      "--bless", o->bless,
+      "write the regression baseline from this run (with --suite all: the standard suite's only)");
   cmd->add_flag("!--no-report", o->report, "skip the figures and report pages");
   cmd->add_flag("!--no-progress", o->progress, "no progress line");
   auto shard = std::make_shared<std::string>();
@@ -94,7 +97,8 @@ void register_verify_command(CLI::App& parent, int& exit_status) {
     o->baseline = data / "verification/baseline.json";
     if (o->report) o->report_script = data / "reports/make_report.py";
     if (!o->scenes.empty() && *suite == "all") {
-      throw UsageError("--scenes: name the suite the scenes belong to (--suite standard or --suite stress)");
+      throw UsageError(
+          "--scenes: name the suite the scenes belong to (--suite standard or --suite stress)");
     }
     const auto run = [&](verification::HarnessOptions options) {
       try {
@@ -130,7 +134,8 @@ void register_verify_command(CLI::App& parent, int& exit_status) {
     if (*suite == "all") {
       std::cerr << "relsph verify: standard suite " << (standard_status == 0 ? "passed" : "FAILED")
                 << " (" << standard.report_dir.string() << "), stress suite "
-                << (stress_status == 0 ? "passed" : "FAILED") << " (" << stress.report_dir.string() << ")\n";
+                << (stress_status == 0 ? "passed" : "FAILED") << " (" << stress.report_dir.string()
+                << ")\n";
     }
     exit_status = status;
   });

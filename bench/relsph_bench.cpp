@@ -45,11 +45,13 @@ full = [100, 200, 400, 800]
 )";
 
 template <class P>
-std::unique_ptr<Simulation<P>> make_simulation(long particles, int threads, const std::string& scheme) {
+std::unique_ptr<Simulation<P>> make_simulation(long particles, int threads,
+                                               const std::string& scheme) {
   const Scene scene = parse_scene(kScene, "bench", {"dissipation.scheme=" + scheme});
   const SolverParams params = solver_params(scene, threads);
-  auto sim = std::make_unique<Simulation<P>>(typename P::Eos{scene.gamma}, params,
-                                             place_particles<1>(scene, make_profile(scene), particles));
+  auto sim =
+      std::make_unique<Simulation<P>>(typename P::Eos{scene.gamma}, params,
+                                      place_particles<1>(scene, make_profile(scene), particles));
   // Develop the waves a little (about 20 sound crossings of a particle).
   for (int k = 0; k < 20; ++k) sim->step(1.0);
   return sim;
@@ -60,7 +62,8 @@ std::unique_ptr<Simulation<P>> make_simulation(long particles, int threads, cons
 // Mueller problem 1 in a strip of 24 hexagonal rows; 3-D: shocktube_mild_3d), 20 steps in. The
 // argument is the resolution (lattice rows per unit length); the rate counts real particles.
 template <class P>
-void BM_StepMultiD(benchmark::State& state, std::string scene_file, std::vector<std::string> overrides) {
+void BM_StepMultiD(benchmark::State& state, std::string scene_file,
+                   std::vector<std::string> overrides) {
   const long resolution = state.range(0);
   const int threads = static_cast<int>(state.range(1));
   overrides.push_back("dissipation.scheme=" + std::string(P::Dissipation::name));
@@ -82,11 +85,13 @@ void BM_StepMultiD(benchmark::State& state, std::string scene_file, std::vector<
 // flow: the GR overhead per particle update (metric at every particle and stage, the Eulerian
 // recovery, the source pass).
 template <class P>
-void BM_StepMetric(benchmark::State& state, std::string scene_file, std::vector<std::string> overrides) {
+void BM_StepMetric(benchmark::State& state, std::string scene_file,
+                   std::vector<std::string> overrides) {
   const long n = state.range(0);
   const Scene scene = load_scene(std::string(RELSPH_SCENE_DIR) + "/" + scene_file, overrides);
   Simulation<P> sim(typename P::Eos{scene.gamma}, solver_params(scene, 1, n),
-                    place_particles<1>(scene, make_profile(scene), n), make_metric<typename P::Metric>(scene));
+                    place_particles<1>(scene, make_profile(scene), n),
+                    make_metric<typename P::Metric>(scene));
   for (int k = 0; k < 20; ++k) sim.step(1.0);
   for (auto _ : state) benchmark::DoNotOptimize(sim.step(1.0));
   state.counters["particle_updates_per_second"] =
@@ -94,8 +99,8 @@ void BM_StepMetric(benchmark::State& state, std::string scene_file, std::vector<
 }
 
 void rate(benchmark::State& state, long particles) {
-  state.counters["particle_updates_per_second"] =
-      benchmark::Counter(static_cast<double>(particles), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["particle_updates_per_second"] = benchmark::Counter(
+      static_cast<double>(particles), benchmark::Counter::kIsIterationInvariantRate);
   state.SetItemsProcessed(state.iterations() * particles);
 }
 
@@ -218,37 +223,49 @@ using M4None3D = Physics<3, CubicSpline, IdealGasEos, NoDissipation, true>;
 
 int main(int argc, char** argv) {
   const std::vector<std::string> tube_2d{"initial.left.vt=0.0", "initial.left.N=10.0"};
-  benchmark::RegisterBenchmark("Step2D/m4_switch", BM_StepMultiD<M4Switch2D>, std::string("riemann_tangential_2d.toml"), tube_2d)
+  benchmark::RegisterBenchmark("Step2D/m4_switch", BM_StepMultiD<M4Switch2D>,
+                               std::string("riemann_tangential_2d.toml"), tube_2d)
       ->Apply(multi_d_sizes_2d);
-  benchmark::RegisterBenchmark("Step2D/m4_none", BM_StepMultiD<M4None2D>, std::string("riemann_tangential_2d.toml"), tube_2d)
+  benchmark::RegisterBenchmark("Step2D/m4_none", BM_StepMultiD<M4None2D>,
+                               std::string("riemann_tangential_2d.toml"), tube_2d)
       ->Apply(multi_d_sizes_2d);
-  benchmark::RegisterBenchmark("Step3D/m4_switch", BM_StepMultiD<M4Switch3D>, std::string("shocktube_mild_3d.toml"),
-                               std::vector<std::string>{})
+  benchmark::RegisterBenchmark("Step3D/m4_switch", BM_StepMultiD<M4Switch3D>,
+                               std::string("shocktube_mild_3d.toml"), std::vector<std::string>{})
       ->Apply(multi_d_sizes_3d);
-  benchmark::RegisterBenchmark("Step3D/m4_none", BM_StepMultiD<M4None3D>, std::string("shocktube_mild_3d.toml"),
-                               std::vector<std::string>{})
+  benchmark::RegisterBenchmark("Step3D/m4_none", BM_StepMultiD<M4None3D>,
+                               std::string("shocktube_mild_3d.toml"), std::vector<std::string>{})
       ->Apply(multi_d_sizes_3d);
   // The same advection flat, in the gauge wave, and the stationary flow of the static lapse.
   const std::vector<std::string> flat_sine{"physics.gamma=\"5/3\"", "dissipation.scheme=\"none\"",
                                            "initial.v=0.5", "time.cfl=0.3"};
-  benchmark::RegisterBenchmark("StepMetric/minkowski", BM_StepMetric<M4None>, std::string("sine_advection.toml"), flat_sine)
+  benchmark::RegisterBenchmark("StepMetric/minkowski", BM_StepMetric<M4None>,
+                               std::string("sine_advection.toml"), flat_sine)
       ->Apply(metric_sizes);
-  benchmark::RegisterBenchmark("StepMetric/gauge_wave", BM_StepMetric<M4NoneGaugeWave>, std::string("gauge_wave_sine.toml"),
-                               std::vector<std::string>{})
+  benchmark::RegisterBenchmark("StepMetric/gauge_wave", BM_StepMetric<M4NoneGaugeWave>,
+                               std::string("gauge_wave_sine.toml"), std::vector<std::string>{})
       ->Apply(metric_sizes);
   benchmark::RegisterBenchmark("StepMetric/static_lapse", BM_StepMetric<M4NoneStaticLapse>,
-                               std::string("lapse_stationary_flow.toml"), std::vector<std::string>{})
+                               std::string("lapse_stationary_flow.toml"),
+                               std::vector<std::string>{})
       ->Apply(metric_sizes);
-  benchmark::RegisterBenchmark("Step/m4_switch", BM_Step<M4Switch>, std::string("switch"))->Apply(sizes);
-  benchmark::RegisterBenchmark("Step/m4_constant", BM_Step<M4Constant>, std::string("constant"))->Apply(sizes);
+  benchmark::RegisterBenchmark("Step/m4_switch", BM_Step<M4Switch>, std::string("switch"))
+      ->Apply(sizes);
+  benchmark::RegisterBenchmark("Step/m4_constant", BM_Step<M4Constant>, std::string("constant"))
+      ->Apply(sizes);
   benchmark::RegisterBenchmark("Step/m4_none", BM_Step<M4None>, std::string("none"))->Apply(sizes);
-  benchmark::RegisterBenchmark("Step/m4_switch_no_gradh", BM_Step<M4SwitchNoGradH>, std::string("switch"))->Apply(sizes);
-  benchmark::RegisterBenchmark("Step/wendland_c2_switch", BM_Step<WC2Switch>, std::string("switch"))->Apply(sizes);
+  benchmark::RegisterBenchmark("Step/m4_switch_no_gradh", BM_Step<M4SwitchNoGradH>,
+                               std::string("switch"))
+      ->Apply(sizes);
+  benchmark::RegisterBenchmark("Step/wendland_c2_switch", BM_Step<WC2Switch>, std::string("switch"))
+      ->Apply(sizes);
   benchmark::RegisterBenchmark("Density/m4", BM_Density<M4Switch>)->Apply(small_sizes);
   benchmark::RegisterBenchmark("Density/wendland_c2", BM_Density<WC2Switch>)->Apply(small_sizes);
-  benchmark::RegisterBenchmark("Forces/m4_switch", BM_Forces<M4Switch>, std::string("switch"))->Apply(small_sizes);
-  benchmark::RegisterBenchmark("Forces/m4_constant", BM_Forces<M4Constant>, std::string("constant"))->Apply(small_sizes);
-  benchmark::RegisterBenchmark("Forces/m4_none", BM_Forces<M4None>, std::string("none"))->Apply(small_sizes);
+  benchmark::RegisterBenchmark("Forces/m4_switch", BM_Forces<M4Switch>, std::string("switch"))
+      ->Apply(small_sizes);
+  benchmark::RegisterBenchmark("Forces/m4_constant", BM_Forces<M4Constant>, std::string("constant"))
+      ->Apply(small_sizes);
+  benchmark::RegisterBenchmark("Forces/m4_none", BM_Forces<M4None>, std::string("none"))
+      ->Apply(small_sizes);
   benchmark::RegisterBenchmark("Recovery/ideal", BM_Recovery<M4Switch>)->Apply(small_sizes);
   benchmark::RegisterBenchmark("NeighbourSort", BM_NeighbourSort)->Apply(small_sizes);
   benchmark::Initialize(&argc, argv);

@@ -19,8 +19,9 @@ tools/check_format.sh
 cmake --preset asan -DRELSPH_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build --preset asan -j "$(nproc)" --target relsph relsph_exact_tests relsph_solver_tests \
   relsph_verification_tests relsph_score_tests
-# Not here: the install and Python tests (they load the module into an uninstrumented
-# interpreter), the compile-fail tests (no code runs) and the allocation counter (it replaces
-# operator new, as the sanitizer does).
+# Not here: the install and Python-module tests (they load the module into an uninstrumented
+# interpreter; external.athena_ladders uses it too), the compile-fail tests (no code runs) and
+# the allocation counter (it replaces operator new, as the sanitizer does). The fuzz and report
+# tests run the sanitized relsph binary.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build/asan -L unit -E '^(install|python|compile_fail)' --output-on-failure -j 2
+  ctest --test-dir build/asan -L unit -E '^(install|python|compile_fail|external)' --output-on-failure -j 2

@@ -39,8 +39,8 @@ Advection Advection::sine(double rho_mean, double amplitude, double p, double v,
 Advection Advection::square(double rho_in, double rho_out, double x_lo, double x_hi, double p,
                             double v, double xmin, double xmax) {
   if (!(rho_in > 0.0) || !(rho_out > 0.0)) throw Error("advection: densities must be positive");
-  return Advection([=](double x) { return (x >= x_lo && x < x_hi) ? rho_in : rho_out; }, p, v,
-                   xmin, xmax, {x_lo, x_hi});
+  return Advection([=](double x) { return (x >= x_lo && x < x_hi) ? rho_in : rho_out; }, p, v, xmin,
+                   xmax, {x_lo, x_hi});
 }
 
 double Advection::wrap(double x) const {

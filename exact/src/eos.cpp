@@ -159,9 +159,7 @@ std::string IdealGas::name() const {
 double IdealGas::enthalpy_excess(double rho, double p) const {
   return gamma_ / (gamma_ - 1.0) * p / rho;
 }
-double IdealGas::internal_energy(double rho, double p) const {
-  return p / ((gamma_ - 1.0) * rho);
-}
+double IdealGas::internal_energy(double rho, double p) const { return p / ((gamma_ - 1.0) * rho); }
 double IdealGas::sound_speed_squared(double rho, double p) const {
   return gamma_ * p / (rho * enthalpy(rho, p));
 }
@@ -195,7 +193,8 @@ double IdealGas::riemann_invariant_integral(double rho, double p) const {
 }
 // h_b^2 (1 - k) + k h_b - c = 0 with k = (Gamma-1)(p_b-p_a)/(Gamma p_b), c = h_a^2 + h_a [p]/rho_a
 // becomes, for z_b = h_b - 1, (1-k) z^2 + (2-k) z - (c-1) = 0, whose positive root is taken in
-// the form 2(c-1) / ((2-k) + sqrt((2-k)^2 + 4 (1-k)(c-1))), with c - 1 = z_a (2 + z_a) + h_a [p]/rho_a.
+// the form 2(c-1) / ((2-k) + sqrt((2-k)^2 + 4 (1-k)(c-1))), with c - 1 = z_a (2 + z_a) + h_a
+// [p]/rho_a.
 double IdealGas::taub_enthalpy_excess(double rho_a, double p_a, double p_b) const {
   if (!(p_b > p_a) || p_a < 0.0) throw Error("Taub adiabat: needs p_b > p_a >= 0");
   const double z_a = enthalpy_excess(rho_a, p_a);

@@ -39,8 +39,8 @@ double find_root(const ScalarFunction& f, double lo, double hi, const std::strin
   if (fhi == 0.0) return hi;
   if ((flo > 0.0) == (fhi > 0.0)) {
     throw Error(what + ": root not bracketed by [" + std::to_string(lo) + ", " +
-                std::to_string(hi) + "] (f = " + std::to_string(flo) + ", " +
-                std::to_string(fhi) + ")");
+                std::to_string(hi) + "] (f = " + std::to_string(flo) + ", " + std::to_string(fhi) +
+                ")");
   }
   gsl_function fn{&call_scalar, const_cast<ScalarFunction*>(&f)};
   std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> solver(
@@ -115,14 +115,19 @@ void smooth_fields_on(const VectorFunction& f, int fields, double a, double b, d
   gauss_legendre(f, fields, fine, 20, a, b, hi, hi_abs);
   bool agreed = true;
   for (int k = 0; k < fields; ++k) {
-    if (!std::isfinite(hi[k])) throw Error(what + ": the integrand is not finite on [" + std::to_string(a) + ", " + std::to_string(b) + "]");
-    agreed = agreed && std::abs(hi[k] - lo[k]) <= epsrel * (hi_abs[k] + scale[k] * (b - a)) + 1e-300;
+    if (!std::isfinite(hi[k]))
+      throw Error(what + ": the integrand is not finite on [" + std::to_string(a) + ", " +
+                  std::to_string(b) + "]");
+    agreed =
+        agreed && std::abs(hi[k] - lo[k]) <= epsrel * (hi_abs[k] + scale[k] * (b - a)) + 1e-300;
   }
   if (agreed) {
     std::copy(hi, hi + fields, out);
     return;
   }
-  if (depth >= 40) throw Error(what + ": quadrature did not converge on [" + std::to_string(a) + ", " + std::to_string(b) + "]");
+  if (depth >= 40)
+    throw Error(what + ": quadrature did not converge on [" + std::to_string(a) + ", " +
+                std::to_string(b) + "]");
   const double m = 0.5 * (a + b);
   double left[16], right[16];
   smooth_fields_on(f, fields, a, m, left, what, epsrel, scale, depth + 1);

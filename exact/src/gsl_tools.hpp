@@ -39,7 +39,8 @@ using VectorFunction = std::function<void(double x, double* out)>;
 /// One evaluation of f serves every field: for a Riemann fan, one self-similar solve per node
 /// instead of one per node and field. At most 16 fields.
 void integrate_smooth_fields(const VectorFunction& f, int fields, double a, double b, double* out,
-                             const std::string& what, double epsrel = 1e-12, const double* scale = nullptr);
+                             const std::string& what, double epsrel = 1e-12,
+                             const double* scale = nullptr);
 
 /// QAGS: like integrate() but robust to integrable endpoint singularities.
 double integrate_singular(const ScalarFunction& f, double a, double b, const std::string& what,

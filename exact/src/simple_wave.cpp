@@ -38,9 +38,8 @@ SimpleWave::SimpleWave(std::shared_ptr<const Eos> eos, double rho_ref, double p_
   compute_breaking_time();
 }
 
-SimpleWave SimpleWave::from_velocity(std::shared_ptr<const Eos> eos, double rho_ref,
-                                     double p_ref, double v_ref, Profile v0,
-                                     SimpleWaveDomain domain) {
+SimpleWave SimpleWave::from_velocity(std::shared_ptr<const Eos> eos, double rho_ref, double p_ref,
+                                     double v_ref, Profile v0, SimpleWaveDomain domain) {
   return SimpleWave(std::move(eos), rho_ref, p_ref, v_ref, ProfileKind::Velocity, std::move(v0),
                     domain);
 }
@@ -104,7 +103,8 @@ FlowState SimpleWave::initial(double x0) const {
   if (kind_ == ProfileKind::Velocity) {
     if (!(std::abs(value) < 1.0)) {
       std::ostringstream msg;
-      msg << "simple wave: velocity profile gives |v| = " << std::abs(value) << " >= 1 at x = " << x;
+      msg << "simple wave: velocity profile gives |v| = " << std::abs(value)
+          << " >= 1 at x = " << x;
       throw Error(msg.str());
     }
     const double phi = std::atanh(value);
@@ -209,7 +209,8 @@ SampledState SimpleWave::cell_average(double x_l, double x_r, double t) const {
       const double v[4] = {s.rho, s.p, s.vx, s.W};
       return v[f];
     };
-    *fields[f] = detail::integrate(value, x_l, x_r, "simple-wave cell average", 1e-11) / (x_r - x_l);
+    *fields[f] =
+        detail::integrate(value, x_l, x_r, "simple-wave cell average", 1e-11) / (x_r - x_l);
   }
   out.vt = 0.0;
   return out;

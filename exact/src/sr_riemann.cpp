@@ -231,8 +231,8 @@ void RiemannSolver::solve() {
   const auto log_mismatch = [&](double lp) { return mismatch(std::exp(lp)); };
   if (p_min > 0.0 && mismatch(p_min) <= 0.0) {
     // Two rarefactions: f(0) > 0 >= f(p_min).
-    p_star = detail::find_root(mismatch, 0.0, p_min, "star pressure (two rarefactions)", 4e-16,
-                               0.0);
+    p_star =
+        detail::find_root(mismatch, 0.0, p_min, "star pressure (two rarefactions)", 4e-16, 0.0);
   } else if (p_max > p_min && mismatch(p_max) <= 0.0) {
     // One shock, one rarefaction.
     if (p_min > 0.0) {
@@ -285,9 +285,9 @@ void RiemannSolver::solve() {
     Wave& w = waves_[k];
     if (p_star > s.state.p) {
       w.kind = WaveKind::Shock;
-      w.speed_rapidity =
-          s.state.rapidity + shock_frame_speed(s, p_star, eos_->enthalpy(star_states_[k].rho, p_star),
-                                               star_states_[k].rho);
+      w.speed_rapidity = s.state.rapidity +
+                         shock_frame_speed(s, p_star, eos_->enthalpy(star_states_[k].rho, p_star),
+                                           star_states_[k].rho);
       w.speed = std::tanh(w.speed_rapidity);
     } else {
       w.kind = WaveKind::Rarefaction;

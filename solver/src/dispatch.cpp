@@ -9,7 +9,8 @@ namespace relsph::solver {
 
 namespace detail {
 std::string configuration_key(int dimension, const std::string& kernel, const std::string& eos,
-                              const std::string& dissipation, bool grad_h, const std::string& metric) {
+                              const std::string& dissipation, bool grad_h,
+                              const std::string& metric) {
   std::ostringstream s;
   s << "D=" << dimension << " kernel=" << kernel << " eos=" << eos << " dissipation=" << dissipation
     << " grad_h=" << (grad_h ? "on" : "off");
@@ -25,8 +26,8 @@ std::vector<std::string> supported_configurations() {
 }
 
 RunResult run_scene(const Scene& scene, const RunOptions& options) {
-  const std::string key = detail::configuration_key(scene.dimension, scene.kernel, scene.eos,
-                                                    scene.dissipation, scene.grad_h, scene.metric.type);
+  const std::string key = detail::configuration_key(
+      scene.dimension, scene.kernel, scene.eos, scene.dissipation, scene.grad_h, scene.metric.type);
   for (const auto& e : detail::configuration_table()) {
     if (e.key == key) return e.run(scene, options);
   }

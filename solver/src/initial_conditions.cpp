@@ -1,13 +1,13 @@
 #include "relsph/solver/initial_conditions.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
 #include <random>
 #include <sstream>
-
-#include <unistd.h>
 
 #include "relsph/solver/errors.hpp"
 #include "relsph/solver/kernels.hpp"
@@ -172,7 +172,9 @@ InitialProfile make_flat_profile(const Scene& scene, long count) {
       if (w == 0.0) p.breaks = {x0};
       return p;
     }
-    p.lab_density = [=](double x) { return blend(side_density(l, x), side_density(r, x), x, x0, dx); };
+    p.lab_density = [=](double x) {
+      return blend(side_density(l, x), side_density(r, x), x, x0, dx);
+    };
     p.pressure = [=](double x) { return blend(l.P, r.P, x, x0, dx); };
     p.velocity = [=](double x) { return blend(l.v, r.v, x, x0, dx); };
     p.tangential = [=](double x) { return blend(l.vt, r.vt, x, x0, dx); };
@@ -337,7 +339,8 @@ ParticleSet<1> place_particles_1d(const Scene& scene, const InitialProfile& prof
                               xmax - x < scene.frozen_supports * support * p.h[a];
     p.frozen[a] = (left_frozen || right_frozen) ? 1 : 0;
     if (!p.K.empty()) p.K[a] = scene.K_initial;
-    if (!(p.N[a] > 0.0) || !std::isfinite(p.N[a]) || !(p.P[a] >= 0.0) || !(std::abs(p.v[a][0]) < 1.0)) {
+    if (!(p.N[a] > 0.0) || !std::isfinite(p.N[a]) || !(p.P[a] >= 0.0) ||
+        !(std::abs(p.v[a][0]) < 1.0)) {
       std::ostringstream msg;
       msg << scene.file.string() << ": unphysical initial state at x = " << x << ": N = " << p.N[a]
           << ", P = " << p.P[a] << ", v = " << p.v[a][0];
@@ -353,10 +356,12 @@ double estimated_particles(const Scene& scene, long count) {
   // Lattice rows per unit length: count along x, times the lattice's rows across (hexagonal and
   // close-packed rows lie closer than a); equal-nu Riemann lattices: the denser state counts.
   const double f = scene.initial.lattice == "hexagonal" ? std::sqrt(3.0) / 2.0
-                   : scene.initial.lattice == "close_packed" ? std::sqrt(3.0) / 2.0 * std::sqrt(2.0 / 3.0)
-                                                             : 1.0;
+                   : scene.initial.lattice == "close_packed"
+                       ? std::sqrt(3.0) / 2.0 * std::sqrt(2.0 / 3.0)
+                       : 1.0;
   double n = 1.0 / f;
-  for (int d = 0; d < scene.dimension; ++d) n *= dom.axis[static_cast<std::size_t>(d)].length() * static_cast<double>(count);
+  for (int d = 0; d < scene.dimension; ++d)
+    n *= dom.axis[static_cast<std::size_t>(d)].length() * static_cast<double>(count);
   if (scene.initial.type == "riemann" && scene.initial.placement == "equal_nu") {
     n *= std::max(1.0, scene.initial.right.N / scene.initial.left.N);
   }
@@ -368,11 +373,14 @@ namespace {
 double usable_memory_bytes() {
   const long pages = sysconf(_SC_PHYS_PAGES);
   const long page = sysconf(_SC_PAGE_SIZE);
-  double have = pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
-  for (const char* file : {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"}) {
+  double have =
+      pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+  for (const char* file :
+       {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"}) {
     std::ifstream in(file);
     double limit = 0.0;
-    if (in >> limit && limit > 0.0 && (have == 0.0 || limit < have)) have = limit;  // "max" fails to read
+    if (in >> limit && limit > 0.0 && (have == 0.0 || limit < have))
+      have = limit;  // "max" fails to read
   }
   return have;
 }
@@ -394,8 +402,9 @@ void check_memory(const Scene& scene, long count) {
     } else {
       msg << "resolution " << count << " (--particles = " << count << ", or a [verify] ladder)";
     }
-    msg << ": needs about " << need / 1e9 << " GB (" << particles << " particles), more than 80 % of the "
-        << have / 1e9 << " GB this machine offers; choose a lower resolution (--particles or initial.particles)";
+    msg << ": needs about " << need / 1e9 << " GB (" << particles
+        << " particles), more than 80 % of the " << have / 1e9
+        << " GB this machine offers; choose a lower resolution (--particles or initial.particles)";
     throw InputError(msg.str());
   }
 }

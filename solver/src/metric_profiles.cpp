@@ -129,7 +129,8 @@ InitialProfile stationary_lapse_profile(const Scene& scene) {
     double hi = subsonic ? 1e12 : nc;
     if (C1 != 0.0 && F(nc, x) > 0.0) {
       std::ostringstream msg;
-      msg << scene.origin << ": initial.ux = " << u0 << ": the stationary flow has no state at x = " << x
+      msg << scene.origin << ": initial.ux = " << u0
+          << ": the stationary flow has no state at x = " << x
           << " (the Bernoulli function's minimum exceeds its constant: the flow would choke)";
       throw InputError(msg.str());
     }

@@ -141,7 +141,8 @@ void write_particles_hdf5(const std::filesystem::path& path, const ParticleTable
   }
 }
 
-ParticleTable read_particles_hdf5(const std::filesystem::path& path, SnapshotAttributes* attributes) {
+ParticleTable read_particles_hdf5(const std::filesystem::path& path,
+                                  SnapshotAttributes* attributes) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.ok()) throw InputError("cannot open HDF5 file '" + path.string() + "'");
@@ -161,16 +162,19 @@ ParticleTable read_particles_hdf5(const std::filesystem::path& path, SnapshotAtt
     if (s.ok()) check(H5Aread(s.get(), H5T_NATIVE_LONG, &attributes->steps), "steps");
     attributes->scene = read_string_attribute(file.get(), "scene");
     attributes->scene_name = read_string_attribute(file.get(), "scene_name");
-    if (H5Aexists(file.get(), "metric") > 0) attributes->metric = read_string_attribute(file.get(), "metric");
+    if (H5Aexists(file.get(), "metric") > 0)
+      attributes->metric = read_string_attribute(file.get(), "metric");
     attributes->metric_parameters.clear();
     const auto collect = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
       const std::string key(name);
-      if (key.rfind("metric.", 0) == 0) static_cast<std::vector<std::string>*>(data)->push_back(key);
+      if (key.rfind("metric.", 0) == 0)
+        static_cast<std::vector<std::string>*>(data)->push_back(key);
       return 0;
     };
     std::vector<std::string> keys;
     hsize_t index = 0;
-    check(H5Aiterate2(file.get(), H5_INDEX_NAME, H5_ITER_INC, &index, collect, &keys), "metric attributes");
+    check(H5Aiterate2(file.get(), H5_INDEX_NAME, H5_ITER_INC, &index, collect, &keys),
+          "metric attributes");
     for (const auto& key : keys) {
       Handle attribute(H5Aopen(file.get(), key.c_str(), H5P_DEFAULT), H5Aclose);
       double value = 0.0;

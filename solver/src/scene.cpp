@@ -15,8 +15,18 @@ namespace relsph::solver {
 namespace {
 
 // ---- schema -------------------------------------------------------------------------------------
-enum class Kind { Number, Integer, String, Boolean, NumberOrFraction, NumberArray, IntegerArray,
-                  StringArray, Table, TableArray };
+enum class Kind {
+  Number,
+  Integer,
+  String,
+  Boolean,
+  NumberOrFraction,
+  NumberArray,
+  IntegerArray,
+  StringArray,
+  Table,
+  TableArray
+};
 
 struct Key;
 using Schema = std::map<std::string, Key>;
@@ -40,8 +50,9 @@ const Schema& scene_schema() {
                       {"vt", number()},
                       {"perturbation_amplitude", number()},
                       {"perturbation_wavenumber", number()}};
-    const Schema fields{{"N", number()}, {"n", number()}, {"v", number()}, {"vt", number()}, {"P", number()},
-                        {"u", number()}, {"eps", number()}, {"x", number()}, {"r", number()}};
+    const Schema fields{{"N", number()},   {"n", number()}, {"v", number()},
+                        {"vt", number()},  {"P", number()}, {"u", number()},
+                        {"eps", number()}, {"x", number()}, {"r", number()}};
     Schema bound = fields;
     bound["particles"] = integer();
     const Schema drift{{"baryons", number()}, {"momentum", number()}, {"energy", number()}};
@@ -168,16 +179,26 @@ const Schema& scene_schema() {
 
 const char* kind_name(Kind k) {
   switch (k) {
-    case Kind::Number: return "a number";
-    case Kind::Integer: return "an integer";
-    case Kind::String: return "a string";
-    case Kind::Boolean: return "true or false";
-    case Kind::NumberOrFraction: return "a number or a fraction string like \"5/3\"";
-    case Kind::NumberArray: return "an array of numbers";
-    case Kind::IntegerArray: return "an array of integers";
-    case Kind::StringArray: return "an array of strings";
-    case Kind::Table: return "a table";
-    case Kind::TableArray: return "an array of tables";
+    case Kind::Number:
+      return "a number";
+    case Kind::Integer:
+      return "an integer";
+    case Kind::String:
+      return "a string";
+    case Kind::Boolean:
+      return "true or false";
+    case Kind::NumberOrFraction:
+      return "a number or a fraction string like \"5/3\"";
+    case Kind::NumberArray:
+      return "an array of numbers";
+    case Kind::IntegerArray:
+      return "an array of integers";
+    case Kind::StringArray:
+      return "an array of strings";
+    case Kind::Table:
+      return "a table";
+    case Kind::TableArray:
+      return "an array of tables";
   }
   return "?";
 }
@@ -211,16 +232,26 @@ bool matches(const toml::node& node, Kind kind) {
     return true;
   };
   switch (kind) {
-    case Kind::Number: return node.is_number();
-    case Kind::Integer: return node.is_integer();
-    case Kind::String: return node.is_string();
-    case Kind::Boolean: return node.is_boolean();
-    case Kind::NumberOrFraction: return node.is_number() || node.is_string();
-    case Kind::NumberArray: return all([](const toml::node& e) { return e.is_number(); });
-    case Kind::IntegerArray: return all([](const toml::node& e) { return e.is_integer(); });
-    case Kind::StringArray: return all([](const toml::node& e) { return e.is_string(); });
-    case Kind::Table: return node.is_table();
-    case Kind::TableArray: return node.is_array_of_tables();
+    case Kind::Number:
+      return node.is_number();
+    case Kind::Integer:
+      return node.is_integer();
+    case Kind::String:
+      return node.is_string();
+    case Kind::Boolean:
+      return node.is_boolean();
+    case Kind::NumberOrFraction:
+      return node.is_number() || node.is_string();
+    case Kind::NumberArray:
+      return all([](const toml::node& e) { return e.is_number(); });
+    case Kind::IntegerArray:
+      return all([](const toml::node& e) { return e.is_integer(); });
+    case Kind::StringArray:
+      return all([](const toml::node& e) { return e.is_string(); });
+    case Kind::Table:
+      return node.is_table();
+    case Kind::TableArray:
+      return node.is_array_of_tables();
   }
   return false;
 }
@@ -239,19 +270,22 @@ bool finite_numbers(const toml::node& node) {
 void validate(const toml::table& t, const Schema& schema, const std::string& prefix,
               const std::string& origin) {
   for (const auto& [k, node] : t) {
-    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     const auto it = schema.find(std::string(k.str()));
     if (it == schema.end()) {
       std::string known;
       for (const auto& [name, spec] : schema) known += (known.empty() ? "" : ", ") + name;
-      throw InputError(origin + ": unknown key '" + key + "' = " + render(node) + " (known here: " + known + ")");
+      throw InputError(origin + ": unknown key '" + key + "' = " + render(node) +
+                       " (known here: " + known + ")");
     }
     if (!matches(node, it->second.kind)) {
       throw InputError(origin + ": key '" + key + "' = " + render(node) + " must be " +
                        kind_name(it->second.kind));
     }
     if (!finite_numbers(node)) {
-      throw InputError(origin + ": key '" + key + "' = " + render(node) + ": must be finite (NaN and infinities are not scene values)");
+      throw InputError(origin + ": key '" + key + "' = " + render(node) +
+                       ": must be finite (NaN and infinities are not scene values)");
     }
     if (it->second.kind == Kind::Table) {
       validate(*node.as_table(), *it->second.sub, key, origin);
@@ -317,9 +351,7 @@ class Reader {
  public:
   Reader(const toml::table& root, std::string origin) : root_(root), origin_(std::move(origin)) {}
 
-  const toml::node* find(const std::string& path) const {
-    return root_.at_path(path).node();
-  }
+  const toml::node* find(const std::string& path) const { return root_.at_path(path).node(); }
   [[noreturn]] void fail(const std::string& path, const std::string& why) const {
     const toml::node* n = find(path);
     throw InputError(origin_ + ": key '" + path + "'" + (n ? " = " + render(*n) : "") + ": " + why);
@@ -418,38 +450,44 @@ SideState read_side(const Reader& r, const std::string& prefix) {
 ProfileLine profile_line(const Scene& s, const Reader& r) {
   ProfileLine line;
   const Axis& x = s.domain.x();
-  for (int d = 0; d < 3; ++d) line.corner[static_cast<std::size_t>(d)] = s.domain.axis[static_cast<std::size_t>(d)].min;
+  for (int d = 0; d < 3; ++d)
+    line.corner[static_cast<std::size_t>(d)] = s.domain.axis[static_cast<std::size_t>(d)].min;
   line.min = x.min;
   line.max = x.max;
   line.periodic = x.periodic();
   const InitialState& in = s.initial;
   if (in.waves.empty()) {
     if (s.dimension > 1 && (in.type == "sine" || in.type == "square" || in.type == "simple_wave")) {
-      r.fail("initial.waves", "is required for a periodic profile in 2-D/3-D (wavelengths along each axis)");
+      r.fail("initial.waves",
+             "is required for a periodic profile in 2-D/3-D (wavelengths along each axis)");
     }
     return line;
   }
-  require(in.type == "sine" || in.type == "square" || in.type == "simple_wave" || in.type == "riemann",
-          r, "initial.waves", "applies to periodic profiles (sine, square, simple_wave, riemann)");
+  require(
+      in.type == "sine" || in.type == "square" || in.type == "simple_wave" || in.type == "riemann",
+      r, "initial.waves", "applies to periodic profiles (sine, square, simple_wave, riemann)");
   // A Riemann problem on a periodic line has two interfaces per period (initial_conditions.cpp):
   // its lattice is the one "uniform" lattice; the equal-nu lattices need a single interface
   // normal to x.
   require(in.type != "riemann" || in.placement == "uniform", r, "initial.placement",
           "a periodic Riemann problem (initial.waves) needs placement = 'uniform'");
   require(in.type != "riemann" || in.rows.empty(), r, "initial.rows",
-          "fixes the box across to a number of rows; the waves of a periodic profile need the box as given");
+          "fixes the box across to a number of rows; the waves of a periodic profile need the box "
+          "as given");
   double k2 = 0.0;
   std::array<double, 3> k{};
   for (int d = 0; d < s.dimension; ++d) {
     const Axis& ax = s.domain.axis[static_cast<std::size_t>(d)];
     const long m = in.waves[static_cast<std::size_t>(d)];
-    require(m == 0 || ax.periodic(), r, "initial.waves", "a wave along an axis needs that axis periodic");
+    require(m == 0 || ax.periodic(), r, "initial.waves",
+            "a wave along an axis needs that axis periodic");
     k[static_cast<std::size_t>(d)] = 2.0 * std::numbers::pi * static_cast<double>(m) / ax.length();
     k2 += k[static_cast<std::size_t>(d)] * k[static_cast<std::size_t>(d)];
   }
   require(k2 > 0.0, r, "initial.waves", "needs at least one non-zero entry");
   const double kn = std::sqrt(k2);
-  for (int d = 0; d < 3; ++d) line.normal[static_cast<std::size_t>(d)] = k[static_cast<std::size_t>(d)] / kn;
+  for (int d = 0; d < 3; ++d)
+    line.normal[static_cast<std::size_t>(d)] = k[static_cast<std::size_t>(d)] / kn;
   line.min = 0.0;
   line.max = 2.0 * std::numbers::pi / kn;
   line.periodic = true;
@@ -460,8 +498,9 @@ ProfileLine profile_line(const Scene& s, const Reader& r) {
 // silently ignored, so it is an error naming the key, the type it belongs to and this one. The
 // placement keys serve every SPH set-up; test particles take none of them.
 void check_initial_keys(const Reader& r, const std::string& type) {
-  static const std::vector<std::string> placement{"type", "particles", "placement", "lattice", "waves", "rows",
-                                                  "nu_exponent", "jitter", "seed", "thermal"};
+  static const std::vector<std::string> placement{"type",  "particles", "placement",   "lattice",
+                                                  "waves", "rows",      "nu_exponent", "jitter",
+                                                  "seed",  "thermal"};
   static const std::vector<std::pair<std::string, std::vector<std::string>>> own{
       {"riemann", {"x0", "left", "right", "smoothing"}},
       {"sine", {"density", "P", "v", "mean", "amplitude"}},
@@ -492,12 +531,13 @@ void check_initial_keys(const Reader& r, const std::string& type) {
     }
     if (allowed) continue;
     if (owners.empty()) {
-      r.fail("initial." + k, "is not a key of initial.type = '" + type +
-                                 "' (it places SPH particles; a test particle takes initial.position, "
-                                 "initial.velocity and initial.particles only)");
+      r.fail("initial." + k,
+             "is not a key of initial.type = '" + type +
+                 "' (it places SPH particles; a test particle takes initial.position, "
+                 "initial.velocity and initial.particles only)");
     }
-    r.fail("initial." + k, "is not a key of initial.type = '" + type + "' (it belongs to initial.type = " +
-                               owners + ")");
+    r.fail("initial." + k, "is not a key of initial.type = '" + type +
+                               "' (it belongs to initial.type = " + owners + ")");
   }
 }
 
@@ -505,12 +545,14 @@ void check_initial_keys(const Reader& r, const std::string& type) {
 // flat scene) are errors.
 void read_metric(Scene& s, const Reader& r) {
   MetricParams& m = s.metric;
-  m.type = r.choice("metric.type", "minkowski", {"minkowski", "gauge_wave", "static_lapse", "kerr_schild"});
+  m.type = r.choice("metric.type", "minkowski",
+                    {"minkowski", "gauge_wave", "static_lapse", "kerr_schild"});
   for (const std::string type : {"minkowski", "gauge_wave", "static_lapse", "kerr_schild"}) {
     if (type == m.type) continue;
     for (const auto& k : metric_parameter_names(type)) {
       const std::string path = "metric." + k;
-      require(!r.find(path), r, path, "belongs to metric.type = '" + type + "', not '" + m.type + "'");
+      require(!r.find(path), r, path,
+              "belongs to metric.type = '" + type + "', not '" + m.type + "'");
     }
   }
   m.amplitude = r.number("metric.amplitude", m.amplitude);
@@ -519,10 +561,14 @@ void read_metric(Scene& s, const Reader& r) {
   m.radial_amplitude = r.number("metric.radial_amplitude", m.radial_amplitude);
   m.mass = r.number("metric.mass", m.mass);
   m.spin = r.number("metric.spin", m.spin);
-  require(std::abs(m.amplitude) < 1.0, r, "metric.amplitude", "|A| must be < 1 (H = 1 - A sin > 0)");
-  require(m.wavelength > 0.0 && std::isfinite(m.wavelength), r, "metric.wavelength", "must be finite and > 0");
-  require(std::abs(m.lapse_amplitude) < 1.0, r, "metric.lapse_amplitude", "|a| must be < 1 (alpha > 0)");
-  require(std::abs(m.radial_amplitude) < 1.0, r, "metric.radial_amplitude", "|b| must be < 1 (B > 0)");
+  require(std::abs(m.amplitude) < 1.0, r, "metric.amplitude",
+          "|A| must be < 1 (H = 1 - A sin > 0)");
+  require(m.wavelength > 0.0 && std::isfinite(m.wavelength), r, "metric.wavelength",
+          "must be finite and > 0");
+  require(std::abs(m.lapse_amplitude) < 1.0, r, "metric.lapse_amplitude",
+          "|a| must be < 1 (alpha > 0)");
+  require(std::abs(m.radial_amplitude) < 1.0, r, "metric.radial_amplitude",
+          "|b| must be < 1 (B > 0)");
   require(m.mass > 0.0 && std::isfinite(m.mass), r, "metric.mass", "must be finite and > 0");
   require(std::abs(m.spin) <= m.mass, r, "metric.spin", "|a| must not exceed the mass M");
   require(m.type != "kerr_schild" || s.dimension > 1 || m.spin == 0.0, r, "metric.spin",
@@ -533,7 +579,8 @@ void read_metric(Scene& s, const Reader& r) {
   if (m.type == "gauge_wave") {
     require(s.dimension == 1, r, "metric.type", "the gauge wave is set up for 1-D runs so far");
     require(in.type == "sine" || in.type == "riemann", r, "initial.type",
-            "under the gauge wave, initial states are flat-space advection profiles ('sine'; amplitude 0 for a "
+            "under the gauge wave, initial states are flat-space advection profiles ('sine'; "
+            "amplitude 0 for a "
             "uniform gas) or a periodic Riemann problem ('riemann')");
     const Axis& x = s.domain.x();
     const double periods = x.length() / m.wavelength;
@@ -547,24 +594,31 @@ void read_metric(Scene& s, const Reader& r) {
         const double q = xv / m.wavelength;
         return std::abs(q - std::round(q)) < 1e-12;
       };
-      require(on_slice_zero(x.min), r, "domain.xmin", "must be a multiple of metric.wavelength (an interface of the periodic Riemann problem, at T = 0)");
-      require(on_slice_zero(in.x0), r, "initial.x0", "must be a multiple of metric.wavelength (T = 0 on the initial slice there)");
+      require(on_slice_zero(x.min), r, "domain.xmin",
+              "must be a multiple of metric.wavelength (an interface of the periodic Riemann "
+              "problem, at T = 0)");
+      require(on_slice_zero(in.x0), r, "initial.x0",
+              "must be a multiple of metric.wavelength (T = 0 on the initial slice there)");
       require(in.smoothing == 0.0, r, "initial.smoothing", "must be 0 under the gauge wave");
     }
   }
   if (m.type == "static_lapse") {
     require(s.dimension == 1, r, "metric.type", "the static lapse is set up for 1-D runs so far");
-    require(in.type == "stationary", r, "initial.type", "under the static lapse, the initial state is 'stationary'");
+    require(in.type == "stationary", r, "initial.type",
+            "under the static lapse, the initial state is 'stationary'");
     const Axis& x = s.domain.x();
     require(x.periodic() && std::abs(x.length() - std::round(x.length())) < 1e-12, r, "domain.xmax",
-            "the static lapse has period 1: the x extent must be periodic and a whole number of periods");
+            "the static lapse has period 1: the x extent must be periodic and a whole number of "
+            "periods");
   }
   if (in.type == "stationary") {
-    require(s.eos == "ideal", r, "physics.eos", "the stationary state is set up for the ideal gas only");
+    require(s.eos == "ideal", r, "physics.eos",
+            "the stationary state is set up for the ideal gas only");
   }
 }
 
-Scene build_scene(toml::table root, const std::string& origin, const std::vector<std::string>& overrides) {
+Scene build_scene(toml::table root, const std::string& origin,
+                  const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) apply_override(root, o, origin);
   validate(root, scene_schema(), "", origin);
   const Reader r(root, origin);
@@ -602,7 +656,8 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
       r.choice("dissipation.energy", "approaching", {"all_pairs", "approaching"}) == "all_pairs";
   s.K_initial = r.number("dissipation.K_initial", d.K_min);
   require(d.K >= 0.0, r, "dissipation.K", "must be >= 0");
-  require(d.K_min >= 0.0 && d.K_min <= d.K_max, r, "dissipation.K_min", "needs 0 <= K_min <= K_max");
+  require(d.K_min >= 0.0 && d.K_min <= d.K_max, r, "dissipation.K_min",
+          "needs 0 <= K_min <= K_max");
   require(d.decay > 0.0, r, "dissipation.decay", "must be > 0");
   require(d.A_shock > 0.0, r, "dissipation.A_shock", "must be > 0");
   require(d.A_noise > 0.0, r, "dissipation.A_noise", "must be > 0");
@@ -629,40 +684,49 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
     const auto key = [&](int k) { return std::string("domain.") + axis_names[k_axis][k]; };
     Axis& ax = s.domain.axis[static_cast<std::size_t>(k_axis)];
     if (k_axis >= s.dimension) {
-      for (int k = 0; k < 4; ++k) require(!r.find(key(k)), r, key(k), "is given, but physics.dimension = " + std::to_string(s.dimension));
+      for (int k = 0; k < 4; ++k)
+        require(!r.find(key(k)), r, key(k),
+                "is given, but physics.dimension = " + std::to_string(s.dimension));
       continue;
     }
     ax.min = r.number(key(0), 0.0);
     ax.max = r.number(key(1), 1.0);
     require(std::isfinite(ax.min), r, key(0), "must be finite");
-    require(std::isfinite(ax.max) && ax.max > ax.min, r, key(1), std::string("must be finite and exceed domain.") + axis_names[k_axis][0]);
+    require(std::isfinite(ax.max) && ax.max > ax.min, r, key(1),
+            std::string("must be finite and exceed domain.") + axis_names[k_axis][0]);
     ax.lower = parse_boundary(r.choice(key(2), "open", boundaries));
     ax.upper = parse_boundary(r.choice(key(3), "open", boundaries));
-    require((ax.lower == BoundaryKind::Periodic) == (ax.upper == BoundaryKind::Periodic),
-            r, key(3), std::string("periodic boundaries come in pairs (") + axis_names[k_axis][2] + " and " + axis_names[k_axis][3] + ")");
+    require((ax.lower == BoundaryKind::Periodic) == (ax.upper == BoundaryKind::Periodic), r, key(3),
+            std::string("periodic boundaries come in pairs (") + axis_names[k_axis][2] + " and " +
+                axis_names[k_axis][3] + ")");
   }
   s.frozen_supports = r.number("domain.frozen_supports", 2.0);
   require(s.frozen_supports > 0.0, r, "domain.frozen_supports", "must be > 0");
 
   InitialState& in = s.initial;
-  in.type = r.choice("initial.type", "", {"riemann", "sine", "square", "wall_inflow", "simple_wave",
-                                           "pulse", "vortex", "noh", "stationary", "test_particle"});
+  in.type = r.choice("initial.type", "",
+                     {"riemann", "sine", "square", "wall_inflow", "simple_wave", "pulse", "vortex",
+                      "noh", "stationary", "test_particle"});
   require(s.dimension > 1 || (in.type != "vortex" && in.type != "noh"), r, "initial.type",
           "is a 2-D/3-D set-up (physics.dimension = 1)");
   check_initial_keys(r, in.type);
   in.particles = r.integer("initial.particles", 0);
   // Test particles: the resolution divides time.dt (one particle, no SPH sums).
   if (in.type == "test_particle") {
-    require(in.particles >= 1, r, "initial.particles", "is the divisor of time.dt for test particles: must be >= 1");
+    require(in.particles >= 1, r, "initial.particles",
+            "is the divisor of time.dt for test particles: must be >= 1");
   } else {
     require(in.particles >= 2, r, "initial.particles", "must be >= 2");
   }
   in.placement = r.choice("initial.placement", "equal_nu", {"equal_nu", "uniform", "graded"});
   if (s.dimension > 1) {
     in.lattice = r.choice("initial.lattice", "cubic", {"cubic", "hexagonal", "close_packed"});
-    require(in.lattice != "hexagonal" || s.dimension == 2, r, "initial.lattice", "hexagonal lattices are 2-D");
-    require(in.lattice != "close_packed" || s.dimension == 3, r, "initial.lattice", "close-packed lattices are 3-D");
-    require(in.placement != "graded", r, "initial.placement", "graded placement is 1-D only so far");
+    require(in.lattice != "hexagonal" || s.dimension == 2, r, "initial.lattice",
+            "hexagonal lattices are 2-D");
+    require(in.lattice != "close_packed" || s.dimension == 3, r, "initial.lattice",
+            "close-packed lattices are 3-D");
+    require(in.placement != "graded", r, "initial.placement",
+            "graded placement is 1-D only so far");
   } else {
     for (const char* k : {"initial.lattice", "initial.waves", "initial.rows"}) {
       require(!r.find(k), r, k, "is for 2-D/3-D scenes (physics.dimension = 1)");
@@ -671,9 +735,13 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
   const auto read_integers = [&](const std::string& key, std::vector<long>& out, long lo) {
     const toml::node* n = r.find(key);
     if (!n) return;
-    for (const auto& e : *n->as_array()) out.push_back(static_cast<long>(e.value<std::int64_t>().value()));
-    require(out.size() == static_cast<std::size_t>(key == "initial.waves" ? s.dimension : s.dimension - 1), r, key,
-            key == "initial.waves" ? "needs one entry per axis" : "needs one entry per transverse axis (y, z)");
+    for (const auto& e : *n->as_array())
+      out.push_back(static_cast<long>(e.value<std::int64_t>().value()));
+    require(out.size() ==
+                static_cast<std::size_t>(key == "initial.waves" ? s.dimension : s.dimension - 1),
+            r, key,
+            key == "initial.waves" ? "needs one entry per axis"
+                                   : "needs one entry per transverse axis (y, z)");
     for (long v : out) require(v >= lo, r, key, "entries must be >= " + std::to_string(lo));
   };
   read_integers("initial.waves", in.waves, 0);
@@ -697,7 +765,8 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
     in.left = read_side(r, "initial.left");
     in.right = read_side(r, "initial.right");
     for (const char* side : {"initial.left.vt", "initial.right.vt"}) {
-      require(s.dimension > 1 || !r.find(side), r, side, "a tangential velocity needs physics.dimension >= 2");
+      require(s.dimension > 1 || !r.find(side), r, side,
+              "a tangential velocity needs physics.dimension >= 2");
     }
     in.smoothing = r.number("initial.smoothing", 0.0);
     require(in.smoothing >= 0.0, r, "initial.smoothing", "must be >= 0");
@@ -779,9 +848,11 @@ Scene build_scene(toml::table root, const std::string& origin, const std::vector
   } else if (in.type == "test_particle") {
     vector_key("initial.position", in.position);
     vector_key("initial.velocity", in.velocity);
-    for (double c : in.velocity) require(std::abs(c) < 1.0, r, "initial.velocity", "components must lie in (-1, 1)");
+    for (double c : in.velocity)
+      require(std::abs(c) < 1.0, r, "initial.velocity", "components must lie in (-1, 1)");
     s.dt = r.required_number("time.dt");
-    require(s.dt > 0.0 && std::isfinite(s.dt) && s.dt <= s.t_end, r, "time.dt", "must lie in (0, time.t_end]");
+    require(s.dt > 0.0 && std::isfinite(s.dt) && s.dt <= s.t_end, r, "time.dt",
+            "must lie in (0, time.t_end]");
   } else if (in.type == "noh") {
     // Relativistic Noh problem (multid_gr_tests.md §A4): cold gas converging on the origin.
     in.N = r.required_number("initial.N");

@@ -111,7 +111,8 @@ bool load_cached(Job& job, const solver::Scene& scene) {
     job.result.steps = summary.at("steps").get<long>();
     job.result.time = summary.at("time").get<double>();
     job.result.wall_seconds = summary.at("wall_seconds").get<double>();
-    job.result.particle_updates_per_second = summary.at("particle_updates_per_second").get<double>();
+    job.result.particle_updates_per_second =
+        summary.at("particle_updates_per_second").get<double>();
     job.result.drift_baryons = summary.at("conservation").at("baryons").get<double>();
     job.result.drift_momentum = summary.at("conservation").at("momentum").get<double>();
     job.result.drift_energy = summary.at("conservation").at("energy").get<double>();
@@ -142,7 +143,8 @@ class ProgressLine {
   }
   void finished(const Job& job, double seconds) {
     std::lock_guard<std::mutex> lock(print_);
-    const std::size_t done = std::count_if(jobs_.begin(), jobs_.end(), [](const auto& j) { return j->done.load(); });
+    const std::size_t done =
+        std::count_if(jobs_.begin(), jobs_.end(), [](const auto& j) { return j->done.load(); });
     if (terminal_) std::cerr << "\r\033[K";
     std::cerr << "[" << done << "/" << jobs_.size() << "] " << scenes_[job.scene].scene.name
               << " N=" << job.particles << (job.cached ? " (cached)" : "")
@@ -156,15 +158,17 @@ class ProgressLine {
     std::unique_lock<std::mutex> lock(m_);
     while (!cv_.wait_for(lock, std::chrono::milliseconds(500), [this] { return stopped_; })) {
       std::ostringstream line;
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::size_t done = 0;
       for (const auto& j : jobs_) done += j->done ? 1 : 0;
-      line << "verify " << done << "/" << jobs_.size() << " done, " << std::fixed << std::setprecision(0)
-           << elapsed << " s";
+      line << "verify " << done << "/" << jobs_.size() << " done, " << std::fixed
+           << std::setprecision(0) << elapsed << " s";
       for (const auto& j : jobs_) {
         if (!j->running || j->done) continue;
         const double f = j->fraction.load();
-        const double e = std::chrono::duration<double>(std::chrono::steady_clock::now() - j->start).count();
+        const double e =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - j->start).count();
         line << " | " << scenes_[j->scene].scene.name << " N=" << j->particles << " "
              << static_cast<int>(100 * f) << "% " << e << "s";
         if (f > 0.02) line << " eta " << e * (1.0 - f) / f << "s";
@@ -272,7 +276,8 @@ int run_harness(const HarnessOptions& opt) {
     VerifySpec spec = read_verify_spec(s);
     // Front windows are checked against the exact reference now, not after the runs.
     if (!spec.fronts.empty() && is_point_reference(spec.reference)) {
-      throw solver::InputError(s.origin + ": key 'verify.front': front checks need a planar reference");
+      throw solver::InputError(s.origin +
+                               ": key 'verify.front': front checks need a planar reference");
     }
     if (spec.fronts.empty() && spec.reference != "self" && !is_point_reference(spec.reference)) {
       // The exact reference is built now too, so that a scene it refuses (e.g. a periodic
@@ -296,8 +301,10 @@ int run_harness(const HarnessOptions& opt) {
     scenes.push_back({std::move(s), std::move(spec)});
   }
   for (const auto& name : opt.scenes) {
-    if (std::none_of(scenes.begin(), scenes.end(), [&](const SceneEntry& e) { return e.scene.name == name; })) {
-      throw solver::InputError("--scenes: no scene named '" + name + "' in " + opt.scene_dir.string());
+    if (std::none_of(scenes.begin(), scenes.end(),
+                     [&](const SceneEntry& e) { return e.scene.name == name; })) {
+      throw solver::InputError("--scenes: no scene named '" + name + "' in " +
+                               opt.scene_dir.string());
     }
   }
   if (scenes.empty()) throw solver::InputError("no scenes to verify in " + opt.scene_dir.string());
@@ -313,7 +320,8 @@ int run_harness(const HarnessOptions& opt) {
       job->key = fnv1a_hex(scenes[s].scene.text + "\nparticles=" + std::to_string(n) +
                            "\nbinary=" + binary_hash());
       // Particles times steps: n^D particles, steps ∝ n.
-      job->estimated_cost = std::pow(static_cast<double>(n), scenes[s].scene.dimension + 1) * scenes[s].scene.t_end;
+      job->estimated_cost =
+          std::pow(static_cast<double>(n), scenes[s].scene.dimension + 1) * scenes[s].scene.t_end;
       jobs.push_back(std::move(job));
     }
   }
@@ -330,9 +338,11 @@ int run_harness(const HarnessOptions& opt) {
   }
   std::vector<Job*> queue;
   for (auto& j : jobs) queue.push_back(j.get());
-  std::sort(queue.begin(), queue.end(), [](const Job* a, const Job* b) { return a->estimated_cost > b->estimated_cost; });
+  std::sort(queue.begin(), queue.end(),
+            [](const Job* a, const Job* b) { return a->estimated_cost > b->estimated_cost; });
 
-  const int workers = std::max(1, opt.jobs > 0 ? opt.jobs : static_cast<int>(std::thread::hardware_concurrency()));
+  const int workers =
+      std::max(1, opt.jobs > 0 ? opt.jobs : static_cast<int>(std::thread::hardware_concurrency()));
   const bool terminal = opt.progress && isatty(STDERR_FILENO);
   const auto t_start = std::chrono::steady_clock::now();
   {
@@ -373,7 +383,9 @@ int run_harness(const HarnessOptions& opt) {
           }
         }
         job.done = true;
-        progress.finished(job, std::chrono::duration<double>(std::chrono::steady_clock::now() - job.start).count());
+        progress.finished(
+            job,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - job.start).count());
       }
     };
     std::vector<std::thread> pool;
@@ -381,7 +393,8 @@ int run_harness(const HarnessOptions& opt) {
     for (auto& t : pool) t.join();
     progress.stop();
   }
-  const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  const double total_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   if (opt.shard_count > 0) {
     std::vector<ShardRun> done;
     for (const auto& j : jobs) {
@@ -398,7 +411,8 @@ int run_harness(const HarnessOptions& opt) {
 
   // ---- evaluation ------------------------------------------------------------------------------
   json baseline = json::object();
-  if (!opt.baseline.empty() && fs::exists(opt.baseline)) baseline = json::parse(read_file(opt.baseline));
+  if (!opt.baseline.empty() && fs::exists(opt.baseline))
+    baseline = json::parse(read_file(opt.baseline));
   json metrics;
   metrics["tier"] = opt.tier;
   metrics["git_revision"] = git_revision(opt.scene_dir);
@@ -423,7 +437,8 @@ int run_harness(const HarnessOptions& opt) {
     for (auto& j : jobs) {
       if (j->scene == s) runs.push_back(j.get());
     }
-    std::sort(runs.begin(), runs.end(), [](const Job* a, const Job* b) { return a->particles < b->particles; });
+    std::sort(runs.begin(), runs.end(),
+              [](const Job* a, const Job* b) { return a->particles < b->particles; });
     json sj;
     sj["description"] = scene.description;
     sj["scene_hash"] = fnv1a_hex(scene.text);
@@ -458,7 +473,7 @@ int run_harness(const HarnessOptions& opt) {
 
     // Reference: exact, or the finest run (self-convergence).
     std::unique_ptr<Reference> reference;
-    std::unique_ptr<PointReference> point;  // genuinely multi-D references (vortex, noh)
+    std::unique_ptr<PointReference> point;            // genuinely multi-D references (vortex, noh)
     std::unique_ptr<TrajectoryReference> trajectory;  // test particles (geodesic)
     std::vector<Job*> measured = runs;
     const bool self = spec.reference == "self";
@@ -467,17 +482,21 @@ int run_harness(const HarnessOptions& opt) {
       if (r->failed) {
         any_failed = true;
         gates.push_back({{"name", "run N=" + std::to_string(r->particles) + " completes"},
-                         {"value", r->error}, {"limit", "no failure"}, {"pass", false}});
+                         {"value", r->error},
+                         {"limit", "no failure"},
+                         {"pass", false}});
         failures.push_back(scene.name + ": run with " + std::to_string(r->particles) +
                            " particles failed: " + r->error);
       }
     }
     if (self) {
       if (!runs.back()->failed) {
-        reference = std::make_unique<SampledRunReference>(planar_view(runs.back()->result.final_state, scene.line));
+        reference = std::make_unique<SampledRunReference>(
+            planar_view(runs.back()->result.final_state, scene.line));
       }
       measured.pop_back();
-      sj["reference"] = "self-convergence against the finest run (" + std::to_string(runs.back()->particles) + " particles)";
+      sj["reference"] = "self-convergence against the finest run (" +
+                        std::to_string(runs.back()->particles) + " particles)";
     } else if (is_trajectory_reference(spec.reference)) {
       trajectory = make_trajectory_reference(scene);
       sj["reference"] = trajectory->name();
@@ -517,7 +536,9 @@ int run_harness(const HarnessOptions& opt) {
       rj["steps"] = res.steps;
       rj["time"] = res.time;
       rj["particle_updates_per_second"] = res.particle_updates_per_second;
-      rj["conservation"] = {{"baryons", res.drift_baryons}, {"momentum", res.drift_momentum}, {"energy", res.drift_energy}};
+      rj["conservation"] = {{"baryons", res.drift_baryons},
+                            {"momentum", res.drift_momentum},
+                            {"energy", res.drift_energy}};
       if (res.summary.contains("counters")) rj["counters"] = res.summary["counters"];
       const bool is_reference_run = self && r == runs.back();
       if ((reference || point || trajectory) && !is_reference_run) {
@@ -543,12 +564,14 @@ int run_harness(const HarnessOptions& opt) {
         if (r != runs.back()) continue;
         for (const auto& [what, limit] : spec.max_drift) {
           const double value = what == "momentum" ? res.drift_momentum : res.drift_energy;
-          gate("drift of " + std::string(what == "momentum" ? "L" : "E") + " at dt/" + std::to_string(r->particles),
+          gate("drift of " + std::string(what == "momentum" ? "L" : "E") + " at dt/" +
+                   std::to_string(r->particles),
                value, limit, value <= limit);
         }
         continue;
       } else if (point) {
-        write_point_profile(opt.report_dir / "profiles" / (stem + ".csv"), res.final_state, *point, res.time);
+        write_point_profile(opt.report_dir / "profiles" / (stem + ".csv"), res.final_state, *point,
+                            res.time);
       } else {
         write_profile(opt.report_dir / "profiles" / (stem + ".csv"), state, transverse,
                       is_reference_run ? nullptr : reference.get(), res.time);
@@ -558,13 +581,15 @@ int run_harness(const HarnessOptions& opt) {
       if ((reference || point) && !self) {
         for (const PlateauCheck& c : spec.plateaus) {
           if (c.at_particles != 0 && r->particles != c.at_particles) continue;
-          const double dev = point ? plateau_deviation_at_points(res.final_state, res.time, *point, c.field,
-                                                                 c.region_min, c.region_max)
-                                   : plateau_deviation(state, res.time, *reference, c.field,
-                                                       c.region_min, c.region_max);
-          gate(std::string(point ? "mean |" : "mean ") + c.field + "/exact - 1" + (point ? "|" : "") + " on [" +
-                   std::to_string(c.region_min).substr(0, 5) + ", " +
-                   std::to_string(c.region_max).substr(0, 5) + "] at N=" + std::to_string(r->particles),
+          const double dev = point
+                                 ? plateau_deviation_at_points(res.final_state, res.time, *point,
+                                                               c.field, c.region_min, c.region_max)
+                                 : plateau_deviation(state, res.time, *reference, c.field,
+                                                     c.region_min, c.region_max);
+          gate(std::string(point ? "mean |" : "mean ") + c.field + "/exact - 1" +
+                   (point ? "|" : "") + " on [" + std::to_string(c.region_min).substr(0, 5) + ", " +
+                   std::to_string(c.region_max).substr(0, 5) +
+                   "] at N=" + std::to_string(r->particles),
                std::abs(dev), c.max_relative, std::abs(dev) <= c.max_relative);
         }
       }
@@ -573,36 +598,45 @@ int run_harness(const HarnessOptions& opt) {
         json fronts = json::array();
         for (const FrontCheck& c : spec.fronts) {
           if (c.at_particles != 0 && r->particles != c.at_particles) continue;
-          const FrontPosition f = front_position(state, res.time, *reference, c.field,
-                                                 c.window_min, c.window_max);
-          const double offset = std::isnan(f.sph) ? std::numeric_limits<double>::infinity() : std::abs(f.sph - f.exact);
-          fronts.push_back({{"name", c.name}, {"field", c.field}, {"x", std::isnan(f.sph) ? json(nullptr) : json(f.sph)},
-                            {"x_exact", f.exact}, {"level", f.level}, {"crossings", f.sph_crossings}});
-          gate(c.name + " position (" + c.field + " crosses " + format_number(f.level) + ") at N=" +
-                   std::to_string(r->particles) + ", |x - x_exact|",
+          const FrontPosition f =
+              front_position(state, res.time, *reference, c.field, c.window_min, c.window_max);
+          const double offset = std::isnan(f.sph) ? std::numeric_limits<double>::infinity()
+                                                  : std::abs(f.sph - f.exact);
+          fronts.push_back({{"name", c.name},
+                            {"field", c.field},
+                            {"x", std::isnan(f.sph) ? json(nullptr) : json(f.sph)},
+                            {"x_exact", f.exact},
+                            {"level", f.level},
+                            {"crossings", f.sph_crossings}});
+          gate(c.name + " position (" + c.field + " crosses " + format_number(f.level) +
+                   ") at N=" + std::to_string(r->particles) + ", |x - x_exact|",
                offset, c.max_offset, offset <= c.max_offset);
         }
         if (!fronts.empty()) rj["fronts"] = fronts;
       }
       // Counters with a bound (floors touched, rejected steps, ...).
       for (const auto& [counter, limit] : spec.max_counters) {
-        const long value = res.summary.contains("counters") && res.summary["counters"].contains(counter)
-                               ? res.summary["counters"][counter].get<long>()
-                               : 0;
+        const long value =
+            res.summary.contains("counters") && res.summary["counters"].contains(counter)
+                ? res.summary["counters"][counter].get<long>()
+                : 0;
         gate(counter + " at N=" + std::to_string(r->particles), static_cast<double>(value),
              static_cast<double>(limit), value <= limit);
       }
       // Conservation gates (every run).
       for (const auto& [what, limit] : spec.max_drift) {
-        const double value = what == "baryons" ? res.drift_baryons : what == "momentum" ? res.drift_momentum : res.drift_energy;
-        gate("drift of " + what + " at N=" + std::to_string(r->particles), value, limit, value <= limit);
+        const double value = what == "baryons"    ? res.drift_baryons
+                             : what == "momentum" ? res.drift_momentum
+                                                  : res.drift_energy;
+        gate("drift of " + what + " at N=" + std::to_string(r->particles), value, limit,
+             value <= limit);
       }
       runs_json.push_back(rj);
     }
     sj["runs"] = runs_json;
     if (reference && !self && !runs.empty() && !runs.back()->failed) {
-      write_reference_profile(opt.report_dir / "profiles" / (scene.name + "_reference.csv"), *reference,
-                              scene.line.min, scene.line.max, runs.back()->result.time);
+      write_reference_profile(opt.report_dir / "profiles" / (scene.name + "_reference.csv"),
+                              *reference, scene.line.min, scene.line.max, runs.back()->result.time);
       sj["reference_profile"] = "profiles/" + scene.name + "_reference.csv";
     }
 
@@ -622,15 +656,20 @@ int run_harness(const HarnessOptions& opt) {
     if (resolutions.size() >= 2 && !any_failed) {
       for (const auto& [f, target] : spec.time_to_error) {
         const TimeToError t = time_to_error(resolutions, walls, errors[f], target);
-        tte[f] = {{"target", target}, {"wall_seconds", t.wall_seconds}, {"particles", t.particles},
-                  {"extrapolated", t.extrapolated}};
+        tte[f] = {{"target", target},
+                  {"wall_seconds", t.reached ? json(t.wall_seconds) : json(nullptr)},
+                  {"particles", t.reached ? json(t.particles) : json(nullptr)},
+                  {"extrapolated", t.extrapolated},
+                  {"reached", t.reached}};
+        if (!t.reached) tte[f]["note"] = t.note;
       }
     }
     sj["time_to_error"] = tte;
 
     // Verification gates: L1 bounds at named resolutions, minimum orders.
     for (const L1Bound& b : spec.max_l1) {
-      const auto it = std::find_if(runs_json.begin(), runs_json.end(), [&](const json& rj) { return rj["particles"] == b.particles; });
+      const auto it = std::find_if(runs_json.begin(), runs_json.end(),
+                                   [&](const json& rj) { return rj["particles"] == b.particles; });
       if (it == runs_json.end() || !it->contains("L1")) continue;  // resolution not in this tier
       for (const auto& [f, limit] : b.max) {
         const double value = (*it)["L1"][f].get<double>();
@@ -663,14 +702,20 @@ int run_harness(const HarnessOptions& opt) {
         if (!rj["L1"].contains(f)) continue;
         const double now = rj["L1"][f].get<double>();
         const double was = old_value.get<double>();
-        const bool pass = spec.bit_stable ? now == was : now <= was * (1.0 + spec.regression_tolerance) + 1e-300;
-        regression.push_back({{"particles", rj["particles"]}, {"field", f}, {"baseline", was}, {"value", now},
-                              {"tolerance", spec.bit_stable ? 0.0 : spec.regression_tolerance}, {"pass", pass}});
+        const bool pass =
+            spec.bit_stable ? now == was : now <= was * (1.0 + spec.regression_tolerance) + 1e-300;
+        regression.push_back({{"particles", rj["particles"]},
+                              {"field", f},
+                              {"baseline", was},
+                              {"value", now},
+                              {"tolerance", spec.bit_stable ? 0.0 : spec.regression_tolerance},
+                              {"pass", pass}});
         if (!pass && !opt.bless) {
           regression_pass = false;
           std::ostringstream msg;
           msg << scene.name << ": regression of L1(" << f << ") at N=" << n << ": " << now
-              << " (baseline " << was << ", tolerance " << (spec.bit_stable ? 0.0 : spec.regression_tolerance) << ")";
+              << " (baseline " << was << ", tolerance "
+              << (spec.bit_stable ? 0.0 : spec.regression_tolerance) << ")";
           failures.push_back(msg.str());
         }
       }
@@ -679,12 +724,14 @@ int run_harness(const HarnessOptions& opt) {
     sj["regression_pass"] = regression_pass;
     bool verification_pass = !any_failed;
     for (const json& g : gates) {
-      verification_pass = verification_pass && (g["pass"].get<bool>() || g.contains("expected_failure"));
+      verification_pass =
+          verification_pass && (g["pass"].get<bool>() || g.contains("expected_failure"));
     }
     if (!spec.expect_failure.empty()) {
       sj["expect_failure"] = spec.expect_failure;
       if (expected_failure_seen) {
-        std::cerr << scene.name << ": fails as expected (gates '" << spec.expect_failure << "...')\n";
+        std::cerr << scene.name << ": fails as expected (gates '" << spec.expect_failure
+                  << "...')\n";
       } else {
         verification_pass = false;
         failures.push_back(scene.name + ": expected the gate '" + spec.expect_failure +

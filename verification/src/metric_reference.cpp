@@ -69,8 +69,8 @@ class GaugeWaveReference final : public Reference {
     }
     const double w = 1.0 / std::sqrt((1.0 - in.v) * (1.0 + in.v));
     const double to_rest = in.density_frame == "lab" ? 1.0 / w : 1.0;
-    auto adv = std::make_shared<exact::Advection>(
-        exact::Advection::sine(in.mean * to_rest, in.amplitude * to_rest, in.P, in.v, s.line.min, s.line.max));
+    auto adv = std::make_shared<exact::Advection>(exact::Advection::sine(
+        in.mean * to_rest, in.amplitude * to_rest, in.P, in.v, s.line.min, s.line.max));
     return [adv](double T, double X) { return adv->at(X, T); };
   }
   exact::GaugeWaveSolution solution_;
@@ -83,7 +83,8 @@ class PeriodicLapseReference final : public Reference {
       : flow_(s.gamma, s.initial.K, s.initial.rho_ref, s.initial.ux,
               exact::LapseMetric{s.metric.lapse_amplitude, s.metric.radial_amplitude, 1.0}) {}
   std::string name() const override {
-    return flow_.mass_flux() == 0.0 ? "hydrostatic state (h alpha = const)" : "stationary flow (Bernoulli)";
+    return flow_.mass_flux() == 0.0 ? "hydrostatic state (h alpha = const)"
+                                    : "stationary flow (Bernoulli)";
   }
   SampledState at(double x, double t) const override {
     (void)t;
@@ -103,10 +104,12 @@ class PeriodicLapseReference final : public Reference {
 std::unique_ptr<Reference> make_metric_reference(const solver::Scene& scene) {
   const std::string& ref = scene.reference;
   const auto refuse = [&](const std::string& why) {
-    return solver::InputError(scene.file.string() + ": key 'verify.reference' = '" + ref + "': " + why);
+    return solver::InputError(scene.file.string() + ": key 'verify.reference' = '" + ref +
+                              "': " + why);
   };
   if (ref == "gauge_wave") {
-    if (scene.metric.type != "gauge_wave" || (scene.initial.type != "sine" && scene.initial.type != "riemann")) {
+    if (scene.metric.type != "gauge_wave" ||
+        (scene.initial.type != "sine" && scene.initial.type != "riemann")) {
       throw refuse("needs metric.type = 'gauge_wave' and initial.type = 'sine' or 'riemann'");
     }
     return std::make_unique<GaugeWaveReference>(scene);

@@ -19,7 +19,8 @@ double field_of(const SampledState& s, const std::string& f) {
 }
 }  // namespace
 
-solver::ParticleTable planar_view(const solver::ParticleTable& state, const solver::ProfileLine& line,
+solver::ParticleTable planar_view(const solver::ParticleTable& state,
+                                  const solver::ProfileLine& line,
                                   std::vector<double>* transverse) {
   if (state.dimension == 1) return state;
   const auto d = static_cast<std::size_t>(state.dimension);
@@ -102,7 +103,8 @@ ErrorNorms l1_errors(const solver::ParticleTable& state, const Weights& weights,
     volume += vol;
     ++out.particles_measured;
   }
-  if (out.particles_measured == 0) throw solver::InputError("no particles inside the measured region");
+  if (out.particles_measured == 0)
+    throw solver::InputError("no particles inside the measured region");
   for (const auto& [f, e] : err) {
     out.l1[f] = e / volume;
     out.l1_relative[f] = mag[f] > 0.0 ? e / mag[f] : 0.0;
@@ -124,8 +126,8 @@ double point_field(const PointSample& s, const std::string& f) {
 }
 }  // namespace
 
-ErrorNorms l1_errors_at_points(const solver::ParticleTable& state, double time, const PointReference& reference,
-                               const NormOptions& options) {
+ErrorNorms l1_errors_at_points(const solver::ParticleTable& state, double time,
+                               const PointReference& reference, const NormOptions& options) {
   const auto d = static_cast<std::size_t>(state.dimension);
   std::map<std::string, double> err;
   std::map<std::string, double> mag;
@@ -155,7 +157,8 @@ ErrorNorms l1_errors_at_points(const solver::ParticleTable& state, double time, 
     volume += vol;
     ++out.particles_measured;
   }
-  if (out.particles_measured == 0) throw solver::InputError("no particles inside the measured region");
+  if (out.particles_measured == 0)
+    throw solver::InputError("no particles inside the measured region");
   for (const auto& [f, e] : err) {
     out.l1[f] = e / volume;
     out.l1_relative[f] = mag[f] > 0.0 ? e / mag[f] : 0.0;
@@ -163,8 +166,9 @@ ErrorNorms l1_errors_at_points(const solver::ParticleTable& state, double time, 
   return out;
 }
 
-double plateau_deviation_at_points(const solver::ParticleTable& state, double time, const PointReference& reference,
-                                   const std::string& field, double r_min, double r_max) {
+double plateau_deviation_at_points(const solver::ParticleTable& state, double time,
+                                   const PointReference& reference, const std::string& field,
+                                   double r_min, double r_max) {
   const auto d = static_cast<std::size_t>(state.dimension);
   double sum = 0.0;
   long count = 0;
@@ -172,15 +176,17 @@ double plateau_deviation_at_points(const solver::ParticleTable& state, double ti
     const double r = radius_of(state, i);
     if (state.frozen[i] || r < r_min || r > r_max) continue;
     const double value = field == "N" ? state.N[i] : field == "n" ? state.n[i] : state.P[i];
-    sum += std::abs(value / point_field(reference.at(&state.x[i * d], state.dimension, time), field) - 1.0);
+    sum += std::abs(
+        value / point_field(reference.at(&state.x[i * d], state.dimension, time), field) - 1.0);
     ++count;
   }
   if (count == 0) throw solver::InputError("plateau check: no particles with |x| in the region");
   return sum / count;
 }
 
-double plateau_deviation(const solver::ParticleTable& state, double time, const Reference& reference,
-                         const std::string& field, double x_min, double x_max) {
+double plateau_deviation(const solver::ParticleTable& state, double time,
+                         const Reference& reference, const std::string& field, double x_min,
+                         double x_max) {
   const auto d = static_cast<std::size_t>(state.dimension);
   const auto k = static_cast<std::size_t>(
       std::find(all_fields().begin(), all_fields().end(), field) - all_fields().begin());
@@ -193,7 +199,9 @@ double plateau_deviation(const solver::ParticleTable& state, double time, const 
     sum += values[k] / field_of(reference.at(x, time), field) - 1.0;
     ++count;
   }
-  if (count == 0) throw solver::InputError("plateau check: no particles in [" + std::to_string(x_min) + ", " + std::to_string(x_max) + "]");
+  if (count == 0)
+    throw solver::InputError("plateau check: no particles in [" + std::to_string(x_min) + ", " +
+                             std::to_string(x_max) + "]");
   return sum / count;
 }
 
@@ -220,8 +228,8 @@ namespace {
 // The reference's front in [x_min, x_max]: level halfway between the end values, and the one
 // position where the reference crosses it (sampled at 20 000 points). Throws unless there is a
 // jump and exactly one crossing.
-std::pair<double, double> exact_front(const Reference& reference, double time, const std::string& field,
-                                      double x_min, double x_max) {
+std::pair<double, double> exact_front(const Reference& reference, double time,
+                                      const std::string& field, double x_min, double x_max) {
   std::ostringstream window_text;
   window_text << "[" << x_min << ", " << x_max << "]";
   const std::string window = window_text.str();
@@ -241,20 +249,22 @@ std::pair<double, double> exact_front(const Reference& reference, double time, c
     if (j > 0 && (exact[j - 1].second - level) * (exact[j].second - level) < 0.0) ++crossings;
   }
   if (crossings != 1) {
-    throw solver::InputError("the reference's " + field + " crosses " + std::to_string(level) + " " +
-                             std::to_string(crossings) + " times in " + window + " (a front window needs exactly one)");
+    throw solver::InputError("the reference's " + field + " crosses " + std::to_string(level) +
+                             " " + std::to_string(crossings) + " times in " + window +
+                             " (a front window needs exactly one)");
   }
   return {level, first_crossing(exact, level)};
 }
 }  // namespace
 
-void check_front_window(const Reference& reference, double time, const std::string& field, double x_min,
-                        double x_max) {
+void check_front_window(const Reference& reference, double time, const std::string& field,
+                        double x_min, double x_max) {
   exact_front(reference, time, field, x_min, x_max);
 }
 
-FrontPosition front_position(const solver::ParticleTable& state, double time, const Reference& reference,
-                             const std::string& field, double x_min, double x_max) {
+FrontPosition front_position(const solver::ParticleTable& state, double time,
+                             const Reference& reference, const std::string& field, double x_min,
+                             double x_max) {
   const auto d = static_cast<std::size_t>(state.dimension);
   const auto k = static_cast<std::size_t>(
       std::find(all_fields().begin(), all_fields().end(), field) - all_fields().begin());
@@ -263,12 +273,14 @@ FrontPosition front_position(const solver::ParticleTable& state, double time, co
   std::vector<std::pair<double, double>> particles;
   for (std::size_t i = 0; i < state.count; ++i) {
     const double x = state.x[i * d];
-    if (!state.frozen[i] && x >= x_min && x <= x_max) particles.emplace_back(x, field_value(state, i, k));
+    if (!state.frozen[i] && x >= x_min && x <= x_max)
+      particles.emplace_back(x, field_value(state, i, k));
   }
   std::sort(particles.begin(), particles.end());
   out.sph = first_crossing(particles, out.level);
   for (std::size_t i = 0; i + 1 < particles.size(); ++i) {
-    if ((particles[i].second - out.level) * (particles[i + 1].second - out.level) < 0.0) ++out.sph_crossings;
+    if ((particles[i].second - out.level) * (particles[i + 1].second - out.level) < 0.0)
+      ++out.sph_crossings;
   }
   return out;
 }
@@ -278,6 +290,12 @@ TimeToError time_to_error(const std::vector<double>& resolution, const std::vect
   TimeToError out;
   const std::size_t m = error.size();
   if (m < 2) throw solver::InputError("time to error needs at least two runs");
+  for (std::size_t k = 0; k < m; ++k) {
+    if (!(std::isfinite(error[k]) && error[k] > 0.0 && std::isfinite(wall[k]) && wall[k] > 0.0)) {
+      out.note = "a run of the ladder has no finite positive error or wall time";
+      return out;
+    }
+  }
   // Bracketing pair (errors fall along the ladder), else the nearest end pair.
   std::size_t i = m - 2;
   bool found = false;
@@ -290,9 +308,23 @@ TimeToError time_to_error(const std::vector<double>& resolution, const std::vect
   }
   if (!found && target > error.front()) i = 0;
   out.extrapolated = !found;
+  if (!found && !(error[i + 1] < error[i])) {
+    out.note = "the errors do not fall along the ladder's end pair";
+    return out;
+  }
   const double f = std::log(target / error[i]) / std::log(error[i + 1] / error[i]);
+  const double particles =
+      std::exp(std::log(resolution[i]) + f * std::log(resolution[i + 1] / resolution[i]));
+  // At most one doubling beyond either end of the ladder (a broken build must not print 1e87).
+  constexpr double kSlack = 1.0 + 1e-9;
+  if (!found && (particles > 2.0 * resolution.back() * kSlack ||
+                 particles < 0.5 * resolution.front() / kSlack)) {
+    out.note = "more than one doubling of the resolution beyond the ladder";
+    return out;
+  }
+  out.reached = true;
+  out.particles = particles;
   out.wall_seconds = std::exp(std::log(wall[i]) + f * std::log(wall[i + 1] / wall[i]));
-  out.particles = std::exp(std::log(resolution[i]) + f * std::log(resolution[i + 1] / resolution[i]));
   return out;
 }
 

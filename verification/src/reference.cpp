@@ -82,9 +82,11 @@ class PeriodicRiemannReference final : public Reference {
     if (!(s.t_end < meet)) {
       throw solver::InputError(s.origin + ": key 'time.t_end' = " + std::to_string(s.t_end) +
                                ": the waves of the two interfaces of the periodic Riemann problem "
-                               "meet at t = " + std::to_string(meet) +
+                               "meet at t = " +
+                               std::to_string(meet) +
                                ", after which the 1-D exact solution no longer holds; choose "
-                               "time.t_end < " + std::to_string(meet) + " (or a longer period)");
+                               "time.t_end < " +
+                               std::to_string(meet) + " (or a longer period)");
     }
   }
   std::string name() const override {
@@ -193,7 +195,7 @@ class PeriodicRiemannReference final : public Reference {
   exact::RiemannSolver b_;  // interface B at s = L (= 0): right | left
   double x0_;               // A's position on the line, from its start
   double period_;
-  double offset_;           // the line's start (0 for initial.waves)
+  double offset_;  // the line's start (0 for initial.waves)
 };
 
 class AdvectionReference final : public Reference {

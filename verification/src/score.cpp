@@ -598,9 +598,11 @@ int run_score(const ScoreOptions& o) {
     for (const auto& [f, target] : spec.time_to_error) {
       const TimeToError t = time_to_error(resolutions, walls, errors[f], target);
       tte[f] = {{"target", target},
-                {"wall_seconds", t.wall_seconds},
-                {"particles", t.particles},
-                {"extrapolated", t.extrapolated}};
+                {"wall_seconds", t.reached ? json(t.wall_seconds) : json(nullptr)},
+                {"particles", t.reached ? json(t.particles) : json(nullptr)},
+                {"extrapolated", t.extrapolated},
+                {"reached", t.reached}};
+      if (!t.reached) tte[f]["note"] = t.note;
     }
   }
   json not_applicable = json::array();

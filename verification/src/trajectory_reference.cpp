@@ -17,8 +17,11 @@ namespace {
 class GeodesicReference final : public TrajectoryReference {
  public:
   explicit GeodesicReference(const solver::Scene& s)
-      : metric_(s.metric.mass, s.metric.spin), geodesic_(metric_, vec(s.initial.position), vec(s.initial.velocity)) {}
-  std::string name() const override { return "geodesic (GSL rk8pd at 1e-13, Kerr–Schild coordinates)"; }
+      : metric_(s.metric.mass, s.metric.spin),
+        geodesic_(metric_, vec(s.initial.position), vec(s.initial.velocity)) {}
+  std::string name() const override {
+    return "geodesic (GSL rk8pd at 1e-13, Kerr–Schild coordinates)";
+  }
   std::array<double, 3> position(double t) const override { return geodesic_.at(t).x; }
   double radius(const std::array<double, 3>& x) const override { return metric_.radius(x); }
 
@@ -35,9 +38,10 @@ bool is_trajectory_reference(const std::string& reference) { return reference ==
 std::unique_ptr<TrajectoryReference> make_trajectory_reference(const solver::Scene& scene) {
   if (scene.reference == "geodesic") {
     if (scene.initial.type != "test_particle" || scene.metric.type != "kerr_schild") {
-      throw solver::InputError(scene.file.string() +
-                               ": key 'verify.reference' = 'geodesic' needs initial.type = 'test_particle' and "
-                               "metric.type = 'kerr_schild'");
+      throw solver::InputError(
+          scene.file.string() +
+          ": key 'verify.reference' = 'geodesic' needs initial.type = 'test_particle' and "
+          "metric.type = 'kerr_schild'");
     }
     return std::make_unique<GeodesicReference>(scene);
   }
@@ -45,7 +49,8 @@ std::unique_ptr<TrajectoryReference> make_trajectory_reference(const solver::Sce
                            "' is not a trajectory reference (geodesic)");
 }
 
-ErrorNorms trajectory_errors(const solver::ParticleTable& state, double time, const TrajectoryReference& reference) {
+ErrorNorms trajectory_errors(const solver::ParticleTable& state, double time,
+                             const TrajectoryReference& reference) {
   ErrorNorms e;
   const auto d = static_cast<std::size_t>(state.dimension);
   const std::array<double, 3> exact = reference.position(time);

@@ -13,7 +13,8 @@ namespace {
 std::vector<long> integers(const toml::node* node) {
   std::vector<long> out;
   if (node) {
-    for (const auto& e : *node->as_array()) out.push_back(static_cast<long>(e.value<std::int64_t>().value()));
+    for (const auto& e : *node->as_array())
+      out.push_back(static_cast<long>(e.value<std::int64_t>().value()));
   }
   return out;
 }
@@ -29,11 +30,14 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
   if (!v) throw solver::InputError(origin + ": the scene has no [verify] block");
   VerifySpec s;
   s.reference = (*v)["reference"].value_or(std::string());
-  const std::vector<std::string> refs{"riemann", "advection",  "wall_shock",     "simple_wave", "self",
-                                      "vortex",  "noh",        "gauge_wave", "periodic_lapse", "geodesic"};
+  const std::vector<std::string> refs{"riemann",        "advection", "wall_shock", "simple_wave",
+                                      "self",           "vortex",    "noh",        "gauge_wave",
+                                      "periodic_lapse", "geodesic"};
   if (std::find(refs.begin(), refs.end(), s.reference) == refs.end()) {
-    fail("reference", "'" + s.reference + "' is not one of riemann, advection, wall_shock, simple_wave, self, vortex, noh, "
-                            "gauge_wave, periodic_lapse, geodesic");
+    fail("reference",
+         "'" + s.reference +
+             "' is not one of riemann, advection, wall_shock, simple_wave, self, vortex, noh, "
+             "gauge_wave, periodic_lapse, geodesic");
   }
   if (const toml::array* f = (*v)["fields"].as_array()) {
     for (const auto& e : *f) s.fields.push_back(std::string(e.value<std::string>().value()));
@@ -44,7 +48,8 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
   if (trajectory && !(*v)["fields"].as_array()) s.fields = {"x", "r"};
   for (const auto& f : s.fields) {
     if (trajectory) {
-      if (f != "x" && f != "r") fail("fields", "a trajectory reference measures 'x' (position) and 'r' (radius)");
+      if (f != "x" && f != "r")
+        fail("fields", "a trajectory reference measures 'x' (position) and 'r' (radius)");
       continue;
     }
     if (std::find(all_fields().begin(), all_fields().end(), f) == all_fields().end() &&
@@ -91,7 +96,8 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
     for (const auto& [k, val] : *t) s.min_order[std::string(k.str())] = val.value<double>().value();
   }
   if (const toml::table* t = (*v)["time_to_error"].as_table()) {
-    for (const auto& [k, val] : *t) s.time_to_error[std::string(k.str())] = val.value<double>().value();
+    for (const auto& [k, val] : *t)
+      s.time_to_error[std::string(k.str())] = val.value<double>().value();
   }
   if (const toml::table* t = (*v)["max_drift"].as_table()) {
     for (const auto& [k, val] : *t) s.max_drift[std::string(k.str())] = val.value<double>().value();
@@ -104,10 +110,12 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
     }
     return f;
   };
-  const auto interval_of_check = [&](const toml::table& t, const std::string& check, const std::string& key) {
+  const auto interval_of_check = [&](const toml::table& t, const std::string& check,
+                                     const std::string& key) {
     const toml::array* r = t[key].as_array();
     if (!r || r->size() != 2) fail(check, "needs " + key + " = [min, max]");
-    const std::pair<double, double> out{r->at(0).value<double>().value(), r->at(1).value<double>().value()};
+    const std::pair<double, double> out{r->at(0).value<double>().value(),
+                                        r->at(1).value<double>().value()};
     if (!(out.second > out.first)) fail(check, "needs " + key + " min < max");
     return out;
   };
@@ -151,11 +159,14 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
     for (const std::string prefix : {"L1(", "order(", "mean ", "drift of "}) {
       declared = declared || s.expect_failure.rfind(prefix, 0) == 0;
     }
-    for (const FrontCheck& c : s.fronts) declared = declared || s.expect_failure.rfind(c.name, 0) == 0;
+    for (const FrontCheck& c : s.fronts)
+      declared = declared || s.expect_failure.rfind(c.name, 0) == 0;
     if (!declared) {
-      fail("expect_failure", "'" + s.expect_failure + "' names no gate of this scene (a counter of "
-                             "[verify.max_counters], a front name, or a prefix such as 'L1(', 'order(', "
-                             "'mean ', 'drift of ')");
+      fail("expect_failure",
+           "'" + s.expect_failure +
+               "' names no gate of this scene (a counter of "
+               "[verify.max_counters], a front name, or a prefix such as 'L1(', 'order(', "
+               "'mean ', 'drift of ')");
     }
   }
   s.regression_tolerance = (*v)["regression_tolerance"].value_or(0.05);

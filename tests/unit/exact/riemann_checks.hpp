@@ -37,8 +37,8 @@ inline double rankine_hugoniot_residual(const Eos& eos, const FlowState& a, cons
   double worst = 0.0;
   for (int k = 0; k < 4; ++k) {
     const double r = (fb[k] - fa[k]) - speed * (ub[k] - ua[k]);
-    const double scale = std::abs(fa[k]) + std::abs(fb[k]) +
-                         std::abs(speed) * (std::abs(ua[k]) + std::abs(ub[k]));
+    const double scale =
+        std::abs(fa[k]) + std::abs(fb[k]) + std::abs(speed) * (std::abs(ua[k]) + std::abs(ub[k]));
     if (scale > 0.0) worst = std::max(worst, std::abs(r) / scale);
   }
   return worst;

@@ -1,11 +1,10 @@
 // The advection reference (exact/advection.hpp).
-#include "relsph/exact/advection.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
+#include "relsph/exact/advection.hpp"
 #include "relsph/exact/error.hpp"
 
 namespace relsph::exact {

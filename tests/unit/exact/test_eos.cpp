@@ -1,11 +1,10 @@
 // EOS identities (exact/eos.hpp): closed forms against the generic numerical paths, and the
 // thermodynamic consistency of each EOS's sound speed with its enthalpy.
-#include "relsph/exact/eos.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "relsph/exact/eos.hpp"
 #include "relsph/exact/error.hpp"
 
 namespace relsph::exact {
@@ -25,9 +24,9 @@ TEST_P(IdealGasClosedForms, MatchTheNumericalDefaults) {
                     eos.riemann_invariant_integral(rho, p)),
                 1e-10);
       for (double p2 : {0.01 * p, 0.5 * p, 3.0 * p}) {
-        EXPECT_LT(rel(eos.isentrope_density_numerical(rho, p, p2),
-                      eos.isentrope_density(rho, p, p2)),
-                  1e-11);
+        EXPECT_LT(
+            rel(eos.isentrope_density_numerical(rho, p, p2), eos.isentrope_density(rho, p, p2)),
+            1e-11);
       }
       for (double p2 : {1.000001 * p, 2.0 * p, 1e4 * p + 1.0}) {
         EXPECT_LT(rel(eos.taub_enthalpy_excess_numerical(rho, p, p2),
@@ -41,8 +40,9 @@ TEST_P(IdealGasClosedForms, MatchTheNumericalDefaults) {
         return eos.riemann_invariant_integral(eos.isentrope_density(rho, p, pp), pp);
       };
       EXPECT_LT(rel(invariant_at(eos.isentrope_pressure_with_invariant(rho, p, inv)), inv), 1e-13);
-      EXPECT_LT(rel(invariant_at(eos.isentrope_pressure_with_invariant_numerical(rho, p, inv)), inv),
-                1e-13);
+      EXPECT_LT(
+          rel(invariant_at(eos.isentrope_pressure_with_invariant_numerical(rho, p, inv)), inv),
+          1e-13);
       EXPECT_LT(rel(eos.isentrope_pressure_numerical(rho, p, 2.0 * rho),
                     eos.isentrope_pressure(rho, p, 2.0 * rho)),
                 1e-10);
@@ -50,7 +50,8 @@ TEST_P(IdealGasClosedForms, MatchTheNumericalDefaults) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Gammas, IdealGasClosedForms, ::testing::Values(1.1, 4.0 / 3.0, 1.4, 5.0 / 3.0, 2.0));
+INSTANTIATE_TEST_SUITE_P(Gammas, IdealGasClosedForms,
+                         ::testing::Values(1.1, 4.0 / 3.0, 1.4, 5.0 / 3.0, 2.0));
 
 // c_s^2 = (dp/de)_s with the isentrope from the first law d eps = p d rho / rho^2; the partial
 // derivatives of eps(rho, p) by central differences.
@@ -61,8 +62,10 @@ void expect_consistent_sound_speed(const E& eos) {
       SCOPED_TRACE(::testing::Message() << eos.name() << " rho " << rho << " p " << p);
       const double dr = 1e-5 * rho;
       const double dp = 1e-5 * p;
-      const double de_drho = (eos.internal_energy(rho + dr, p) - eos.internal_energy(rho - dr, p)) / (2 * dr);
-      const double de_dp = (eos.internal_energy(rho, p + dp) - eos.internal_energy(rho, p - dp)) / (2 * dp);
+      const double de_drho =
+          (eos.internal_energy(rho + dr, p) - eos.internal_energy(rho - dr, p)) / (2 * dr);
+      const double de_dp =
+          (eos.internal_energy(rho, p + dp) - eos.internal_energy(rho, p - dp)) / (2 * dp);
       const double dp_drho_s = (p / (rho * rho) - de_drho) / de_dp;
       const double cs2 = dp_drho_s / eos.enthalpy(rho, p);
       EXPECT_LT(rel(eos.sound_speed_squared(rho, p), cs2), 1e-8);

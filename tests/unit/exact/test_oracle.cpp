@@ -28,7 +28,8 @@ PrimitiveState state(const json& j) {
 
 // Agreement to 1e-12 relative (absolute for velocities): both sides are good to ~1e-15.
 void expect_close(double got, double want, double tol, const std::string& what) {
-  EXPECT_LE(std::abs(got - want), tol * std::max(1.0, std::abs(want))) << what << ": " << got << " vs " << want;
+  EXPECT_LE(std::abs(got - want), tol * std::max(1.0, std::abs(want)))
+      << what << ": " << got << " vs " << want;
 }
 
 TEST(Oracle, StarStatesWaveSpeedsAndSamplesAgree) {
@@ -54,17 +55,21 @@ TEST(Oracle, StarStatesWaveSpeedsAndSamplesAgree) {
       const json& w = waves.at(sides[k]);
       if (w.at("type").get<std::string>() == "shock") {
         ASSERT_EQ(mine[k]->kind, WaveKind::Shock);
-        expect_close(mine[k]->speed, w.at("speed").get<double>(), tol, std::string(sides[k]) + " shock");
+        expect_close(mine[k]->speed, w.at("speed").get<double>(), tol,
+                     std::string(sides[k]) + " shock");
       } else {
         ASSERT_EQ(mine[k]->kind, WaveKind::Rarefaction);
-        expect_close(mine[k]->head, w.at("head_speed").get<double>(), tol, std::string(sides[k]) + " head");
-        expect_close(mine[k]->tail, w.at("tail_speed").get<double>(), tol, std::string(sides[k]) + " tail");
+        expect_close(mine[k]->head, w.at("head_speed").get<double>(), tol,
+                     std::string(sides[k]) + " head");
+        expect_close(mine[k]->tail, w.at("tail_speed").get<double>(), tol,
+                     std::string(sides[k]) + " tail");
       }
     }
     for (const json& s : c.at("samples")) {
       const double xi = s.at("xi").get<double>();
       const SampledState q = rs.sample(xi);
-      const std::string where = "sample at xi = " + std::to_string(xi) + " (" + s.at("region").get<std::string>() + ")";
+      const std::string where =
+          "sample at xi = " + std::to_string(xi) + " (" + s.at("region").get<std::string>() + ")";
       expect_close(q.rho, s.at("rho").get<double>(), tol, where + " rho");
       expect_close(q.p, s.at("p").get<double>(), tol, where + " p");
       expect_close(q.vx, s.at("vx").get<double>(), tol, where + " vx");

@@ -1,12 +1,11 @@
 // Simple waves (exact/simple_wave.hpp): the invariant, characteristic tracing, the breaking time.
-#include "relsph/exact/simple_wave.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
 #include "relsph/exact/error.hpp"
+#include "relsph/exact/simple_wave.hpp"
 
 namespace relsph::exact {
 namespace {
@@ -97,8 +96,8 @@ TEST(SimpleWave, IsentropicPulseBreaksAfterItsEndTime) {
 TEST(SimpleWave, VelocityAndDensityProfilesDescribeTheSameWave) {
   const SimpleWave a = bump();
   const SimpleWave b = SimpleWave::from_density(
-      std::make_shared<IdealGas>(4.0 / 3.0), 1.0, 1.0, 0.0, [&](double x) { return a.initial(x).rho; },
-      SimpleWaveDomain{true, 0.0, 1.0});
+      std::make_shared<IdealGas>(4.0 / 3.0), 1.0, 1.0, 0.0,
+      [&](double x) { return a.initial(x).rho; }, SimpleWaveDomain{true, 0.0, 1.0});
   for (double x : {0.0, 0.2, 0.5, 0.77}) {
     EXPECT_LT(std::abs(a.initial(x).vx() - b.initial(x).vx()), 1e-12);
     EXPECT_LT(rel(a.initial(x).p, b.initial(x).p), 1e-12);

@@ -1,8 +1,6 @@
 // Tests of the exact SR Riemann solver (exact/sr_riemann.hpp) against published star states,
 // the jump conditions, the rarefaction invariants, symmetry, the Newtonian limit, vacuum and
 // extreme Lorentz factors and pressure ratios.
-#include "relsph/exact/sr_riemann.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <vector>
 
 #include "relsph/exact/error.hpp"
+#include "relsph/exact/sr_riemann.hpp"
 #include "riemann_checks.hpp"
 
 namespace relsph::exact {
@@ -412,7 +411,8 @@ TEST(SrRiemann, CellAveragesSplitAtDiscontinuities) {
   const auto reference = [&](auto field) {
     const auto midpoint = [&](int m) {
       double acc = 0.0;
-      for (int i = 0; i < m; ++i) acc += field(rs.sample((ha + (i + 0.5) * (ta - ha) / m - x0) / t));
+      for (int i = 0; i < m; ++i)
+        acc += field(rs.sample((ha + (i + 0.5) * (ta - ha) / m - x0) / t));
       return acc / m;
     };
     return (4.0 * midpoint(40000) - midpoint(20000)) / 3.0;

@@ -1,12 +1,11 @@
 // The wall-shock reference (exact/wall_shock.hpp): the cold closed form against the lab-frame
 // jump conditions and against the exact Riemann solver, for W = 1.1 ... 1e6.
-#include "relsph/exact/wall_shock.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "relsph/exact/error.hpp"
+#include "relsph/exact/wall_shock.hpp"
 #include "riemann_checks.hpp"
 
 namespace relsph::exact {
@@ -23,7 +22,8 @@ TEST_P(WallShockLorentzFactors, ColdClosedFormSatisfiesJumpConditions) {
   const IdealGas eos(gamma);
   const FlowState shocked{ws.n2(), ws.p2(), 0.0, 0.0};
   // The shock moves towards -x at shock_speed().
-  EXPECT_LT(testing::rankine_hugoniot_residual(eos, ws.inflow(), shocked, -ws.shock_speed()), 1e-13);
+  EXPECT_LT(testing::rankine_hugoniot_residual(eos, ws.inflow(), shocked, -ws.shock_speed()),
+            1e-13);
   EXPECT_LT(rel(ws.u2(), eos.internal_energy(ws.n2(), ws.p2())), 1e-13);
   EXPECT_LT(rel(ws.lab_compression(), (gamma * w + 1.0) / ((gamma - 1.0) * w)), 1e-14);
 }

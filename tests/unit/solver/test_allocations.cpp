@@ -52,7 +52,8 @@ long allocations_during_steps(const std::string& scheme, int threads,
   overrides.push_back("dissipation.scheme=" + scheme);
   const Scene scene = parse_scene(kTube, "alloc.toml", overrides);
   const SolverParams params = solver_params(scene, threads);
-  Simulation<P> sim(typename P::Eos{scene.gamma}, params, place_particles<1>(scene, make_profile(scene), 400));
+  Simulation<P> sim(typename P::Eos{scene.gamma}, params,
+                    place_particles<1>(scene, make_profile(scene), 400));
   for (int k = 0; k < 30; ++k) sim.step(1.0);  // warm-up: buffers reach their working size
   const long before = allocations.load();
   for (int k = 0; k < 50; ++k) sim.step(1.0);
@@ -60,14 +61,24 @@ long allocations_during_steps(const std::string& scheme, int threads,
 }
 
 TEST(Allocations, NoneInsideTheStepLoop) {
-  EXPECT_EQ((allocations_during_steps<Physics<1, CubicSpline, IdealGasEos, SwitchedDissipation, true>>("switch", 1)), 0);
-  EXPECT_EQ((allocations_during_steps<Physics<1, CubicSpline, IdealGasEos, NoDissipation, false>>("none", 1)), 0);
-  EXPECT_EQ((allocations_during_steps<Physics<1, WendlandC2, IdealGasEos, ConstantDissipation, true>>("constant", 2)), 0);
-  // Periodic: particles wrap around and are re-sorted every few steps.
-  EXPECT_EQ((allocations_during_steps<Physics<1, CubicSpline, IdealGasEos, SwitchedDissipation, true>>(
-                "switch", 1, {"domain.left=periodic", "domain.right=periodic", "initial.left.v=0.9",
-                              "initial.right.v=0.9", "initial.right.P=1.0"})),
+  EXPECT_EQ(
+      (allocations_during_steps<Physics<1, CubicSpline, IdealGasEos, SwitchedDissipation, true>>(
+          "switch", 1)),
+      0);
+  EXPECT_EQ((allocations_during_steps<Physics<1, CubicSpline, IdealGasEos, NoDissipation, false>>(
+                "none", 1)),
             0);
+  EXPECT_EQ(
+      (allocations_during_steps<Physics<1, WendlandC2, IdealGasEos, ConstantDissipation, true>>(
+          "constant", 2)),
+      0);
+  // Periodic: particles wrap around and are re-sorted every few steps.
+  EXPECT_EQ(
+      (allocations_during_steps<Physics<1, CubicSpline, IdealGasEos, SwitchedDissipation, true>>(
+          "switch", 1,
+          {"domain.left=periodic", "domain.right=periodic", "initial.left.v=0.9",
+           "initial.right.v=0.9", "initial.right.P=1.0"})),
+      0);
 }
 
 }  // namespace

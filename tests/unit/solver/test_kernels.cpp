@@ -1,11 +1,11 @@
 // Kernels (solver/kernels.hpp): normalisation in 1-D, 2-D and 3-D, derivatives, the h-derivative,
 // and the lattice sums behind the choice eta = 1 for M4 in 1-D.
-#include "relsph/solver/kernels.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+
+#include "relsph/solver/kernels.hpp"
 
 namespace relsph::solver {
 namespace {
@@ -36,9 +36,11 @@ void check_derivatives() {
       const double r = q * h;
       const double d = 1e-6 * h;
       const double dr = (Ops::value(r + d, h) - Ops::value(r - d, h)) / (2 * d);
-      EXPECT_NEAR(Ops::radial_derivative(r, h), dr, 1e-7 * std::abs(Ops::value(0.0, h)) / h) << K::name << " q " << q;
+      EXPECT_NEAR(Ops::radial_derivative(r, h), dr, 1e-7 * std::abs(Ops::value(0.0, h)) / h)
+          << K::name << " q " << q;
       const double dh = (Ops::value(r, h + d) - Ops::value(r, h - d)) / (2 * d);
-      EXPECT_NEAR(Ops::h_derivative(r, h), dh, 1e-7 * std::abs(Ops::value(0.0, h)) / h) << K::name << " q " << q;
+      EXPECT_NEAR(Ops::h_derivative(r, h), dh, 1e-7 * std::abs(Ops::value(0.0, h)) / h)
+          << K::name << " q " << q;
     }
     EXPECT_EQ(Ops::value(K::support * h, h), 0.0);
     EXPECT_EQ(Ops::radial_derivative(K::support * h * 1.0001, h), 0.0);

@@ -45,11 +45,13 @@ void expect_derivatives_match_differences(const M& m, double t, const Eigen::Vec
       }
       return plain_components(m, ts, xs);
     };
-    const auto p1 = shifted(step), m1 = shifted(-step), p2 = shifted(2 * step), m2 = shifted(-2 * step);
+    const auto p1 = shifted(step), m1 = shifted(-step), p2 = shifted(2 * step),
+               m2 = shifted(-2 * step);
     for (std::size_t i = 0; i < 4; ++i) {
       for (std::size_t j = 0; j < 4; ++j) {
         const double fd = (8.0 * (p1[i][j] - m1[i][j]) - (p2[i][j] - m2[i][j])) / (12.0 * step);
-        EXPECT_NEAR(p.dg[static_cast<std::size_t>(l)](static_cast<int>(i), static_cast<int>(j)), fd, 1e-9)
+        EXPECT_NEAR(p.dg[static_cast<std::size_t>(l)](static_cast<int>(i), static_cast<int>(j)), fd,
+                    1e-9)
             << M::name << " d_" << l << " g_" << i << j;
       }
     }
@@ -109,7 +111,8 @@ TEST(Metric, CanonicalVariablesRecoverInKerrSchild) {
   const KerrSchild kerr{1.0, 0.9};
   const IdealGasEos eos{5.0 / 3.0};
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> pos(-8.0, 8.0), speed(-0.6, 0.6), dens(0.1, 3.0), pres(0.01, 5.0);
+  std::uniform_real_distribution<double> pos(-8.0, 8.0), speed(-0.6, 0.6), dens(0.1, 3.0),
+      pres(0.01, 5.0);
   int checked = 0;
   while (checked < 200) {
     const Vec<2> x(pos(rng), pos(rng));
@@ -171,7 +174,8 @@ TEST(Metric, CoordinateSignalSpeeds) {
   const LocalMetric<1> g = metric_at<GaugeWave, 1>(GaugeWave{0.1, 1.0}, 0.1, Vec<1>(0.7));
   const double vx = 0.3;
   const double Wx = g.alpha * coordinate_lorentz_factor<1>(g, Vec<1>(vx));
-  EXPECT_NEAR(extreme_coordinate_signal_speed<1>(g, Vec<1>(vx), Wx, 1.0 - 1e-12, Vec<1>::Ones()), 1.0, 1e-9);
+  EXPECT_NEAR(extreme_coordinate_signal_speed<1>(g, Vec<1>(vx), Wx, 1.0 - 1e-12, Vec<1>::Ones()),
+              1.0, 1e-9);
 }
 
 // The negative control of the gauge wave (issue: "dropping the d_t g term fails
@@ -206,12 +210,16 @@ particles = 100
 mean = 1.0
 amplitude = 0.0
 P = 1.0
-)", "gauge_wave_uniform_control");
+)",
+                                  "gauge_wave_uniform_control");
   RunOptions options;
   const RunResult r =
       drop_time_source
-          ? detail::run_configuration<Physics<1, CubicSpline, IdealGasEos, NoDissipation, true, GaugeWaveWithoutTimeSource>>(scene, options)
-          : detail::run_configuration<Physics<1, CubicSpline, IdealGasEos, NoDissipation, true, GaugeWave>>(scene, options);
+          ? detail::run_configuration<Physics<1, CubicSpline, IdealGasEos, NoDissipation, true,
+                                              GaugeWaveWithoutTimeSource>>(scene, options)
+          : detail::run_configuration<
+                Physics<1, CubicSpline, IdealGasEos, NoDissipation, true, GaugeWave>>(scene,
+                                                                                      options);
   double l1 = 0.0;
   const auto& x = r.final_state.x;
   const auto& v = r.final_state.v;
@@ -225,10 +233,10 @@ P = 1.0
 TEST(Metric, DroppingTheTimeDerivativeSourceFailsTheGaugeWave) {
   const double with_source = gauge_wave_uniform_velocity_error(false);
   const double without_source = gauge_wave_uniform_velocity_error(true);
-  std::cout << "gauge_wave_uniform at 100 particles, L1(v): " << with_source << " with the d_t g source, "
-            << without_source << " without\n";
-  EXPECT_LT(with_source, 1e-4);      // O(dx^2) at 100 particles: 2.1e-5 measured
-  EXPECT_GT(without_source, 1e-2);   // O(A): the fluid's energy no longer follows the metric
+  std::cout << "gauge_wave_uniform at 100 particles, L1(v): " << with_source
+            << " with the d_t g source, " << without_source << " without\n";
+  EXPECT_LT(with_source, 1e-4);     // O(dx^2) at 100 particles: 2.1e-5 measured
+  EXPECT_GT(without_source, 1e-2);  // O(A): the fluid's energy no longer follows the metric
 }
 
 }  // namespace

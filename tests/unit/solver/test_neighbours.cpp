@@ -1,12 +1,12 @@
 // The neighbour backends against the brute-force oracle (solver/neighbours.hpp): the sorted
 // axis (1-D) and the k-d tree (any dimension, used for 2-D/3-D).
-#include "relsph/solver/neighbours.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 #include <set>
+
+#include "relsph/solver/neighbours.hpp"
 
 namespace relsph::solver {
 namespace {
@@ -31,7 +31,8 @@ void check_tree(unsigned seed, std::size_t n, int threads) {
   const auto oracle = brute_force_neighbours<D>(x, radius);
   for (std::size_t i = 0; i < n; ++i) {
     std::set<std::size_t> found;
-    nb.for_each_symmetric(i, [&](std::size_t j) { EXPECT_TRUE(found.insert(j).second) << "twice: " << j; });
+    nb.for_each_symmetric(
+        i, [&](std::size_t j) { EXPECT_TRUE(found.insert(j).second) << "twice: " << j; });
     EXPECT_EQ(found, std::set<std::size_t>(oracle[i].begin(), oracle[i].end())) << "particle " << i;
     std::set<std::size_t> gathered;
     nb.for_each(nb.gather(i, radius[i], {}, 0), [&](std::size_t j) { gathered.insert(j); });
@@ -64,7 +65,8 @@ TEST(Neighbours, TreeListsServeGathersAndTrimToFreshLists) {
   for (std::size_t i = 0; i < listed; i += 7) {
     for (double factor : {0.5, 1.0, 1.5}) {  // 1.5: beyond the list, a traversal
       std::set<std::size_t> got;
-      trimmed.for_each(trimmed.gather(i, factor * wide[i], {}, 1), [&](std::size_t j) { got.insert(j); });
+      trimmed.for_each(trimmed.gather(i, factor * wide[i], {}, 1),
+                       [&](std::size_t j) { got.insert(j); });
       std::set<std::size_t> want;
       for (std::size_t j = 0; j < n; ++j) {
         if ((x[i] - x[j]).norm() <= factor * wide[i]) want.insert(j);

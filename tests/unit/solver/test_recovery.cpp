@@ -1,12 +1,11 @@
 // Conservative -> primitive recovery (solver/recovery.hpp): round trips over gamma in [1, 1e6]
 // and u in [1e-12, 1e3] for both EOSs, the cold limit, and unphysical input.
-#include "relsph/solver/recovery.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "relsph/solver/eos.hpp"
+#include "relsph/solver/recovery.hpp"
 
 namespace relsph::solver {
 namespace {
@@ -35,7 +34,8 @@ void round_trip(const Eos& eos) {
   for (double gamma : {1.0, 1.0 + 1e-8, 1.5, 12.92, 1e2, 1e3, 5e4, 1e5, 1e6}) {
     for (double u : {1e-12, 1e-9, 1e-6, 1e-3, 1.0, 10.0, 1e3}) {
       for (double n : {1e-6, 1.0, 1e4}) {
-        SCOPED_TRACE(::testing::Message() << eos.name << " gamma " << gamma << " u " << u << " n " << n);
+        SCOPED_TRACE(::testing::Message()
+                     << eos.name << " gamma " << gamma << " u " << u << " n " << n);
         const Conserved c = conserved(eos, n, u, gamma);
         const Primitive q = recover(eos, c.N, c.S * c.S, c.eps, -1.0);
         ASSERT_NE(q.status, RecoveryStatus::Failed);

@@ -1,6 +1,4 @@
 // run_scene (solver/run.hpp): outputs, provenance, no partial output on failure, dispatch.
-#include "relsph/solver/run.hpp"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +7,7 @@
 
 #include "relsph/solver/errors.hpp"
 #include "relsph/solver/output.hpp"
+#include "relsph/solver/run.hpp"
 
 namespace relsph::solver {
 namespace {
@@ -70,7 +69,8 @@ TEST(Run, WritesFinalStateSummaryAndSnapshots) {
   EXPECT_NEAR(snap.time, 0.02, 1e-12);
   std::ifstream in(o.out_dir / "summary.json");
   const auto summary = nlohmann::json::parse(in);
-  for (const char* key : {"time", "steps", "wall_seconds", "particle_updates_per_second", "particles"}) {
+  for (const char* key :
+       {"time", "steps", "wall_seconds", "particle_updates_per_second", "particles"}) {
     EXPECT_TRUE(summary.contains(key)) << key;
   }
   EXPECT_TRUE(summary["conservation"].contains("baryons"));
@@ -103,7 +103,8 @@ particles = 40
 mean = 1.0
 amplitude = 0.0
 P = 1.0
-)", "gauge_wave_attributes.toml");
+)",
+                                  "gauge_wave_attributes.toml");
   RunOptions o;
   o.out_dir = fresh_dir("run_metric");
   run_scene(scene, o);
@@ -111,7 +112,8 @@ P = 1.0
   read_particles_hdf5(o.out_dir / "final.h5", &attrs);
   EXPECT_EQ(attrs.metric, "gauge_wave");
   ASSERT_EQ(attrs.metric_parameters.size(), 2u);
-  std::map<std::string, double> params(attrs.metric_parameters.begin(), attrs.metric_parameters.end());
+  std::map<std::string, double> params(attrs.metric_parameters.begin(),
+                                       attrs.metric_parameters.end());
   EXPECT_EQ(params.at("amplitude"), 0.25);
   EXPECT_EQ(params.at("wavelength"), 0.5);
 }
@@ -129,14 +131,16 @@ TEST(Run, FailedRunLeavesNoOutput) {
 }
 
 TEST(Run, UnsupportedCombinationListsWhatIsSupported) {
-  const Scene scene = parse_scene(kTube, "tube.toml", {"physics.eos=taub-mathews", "physics.kernel=wendland-c4"});
+  const Scene scene =
+      parse_scene(kTube, "tube.toml", {"physics.eos=taub-mathews", "physics.kernel=wendland-c4"});
   try {
     run_scene(scene, RunOptions{});
     FAIL();
   } catch (const InputError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("unsupported physics combination"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("D=1 kernel=m4 eos=ideal dissipation=switch grad_h=on"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("D=1 kernel=m4 eos=ideal dissipation=switch grad_h=on"), std::string::npos)
+        << msg;
   }
   EXPECT_GE(supported_configurations().size(), 15u);
 }
@@ -146,10 +150,10 @@ TEST(Run, UnsupportedCombinationListsWhatIsSupported) {
 TEST(Run, EveryDissipationAndGradHChoiceRuns) {
   for (const char* scheme : {"none", "constant", "switch"}) {
     for (const char* gradh : {"true", "false"}) {
-      const Scene scene = parse_scene(kTube, "tube.toml",
-                                      {std::string("dissipation.scheme=") + scheme,
-                                       std::string("physics.grad_h=") + gradh, "time.t_end=0.01",
-                                       "time.snapshots=[]"});
+      const Scene scene = parse_scene(
+          kTube, "tube.toml",
+          {std::string("dissipation.scheme=") + scheme, std::string("physics.grad_h=") + gradh,
+           "time.t_end=0.01", "time.snapshots=[]"});
       RunResult r;
       try {
         r = run_scene(scene, RunOptions{});

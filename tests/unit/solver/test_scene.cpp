@@ -1,9 +1,8 @@
 // Scene files (solver/scene.hpp): validation names the file, key and value; overrides.
-#include "relsph/solver/scene.hpp"
-
 #include <gtest/gtest.h>
 
 #include "relsph/solver/errors.hpp"
+#include "relsph/solver/scene.hpp"
 
 namespace relsph::solver {
 namespace {
@@ -50,7 +49,8 @@ TEST(Scene, UnknownKeysAreErrorsNamingFileAndKey) {
   const std::string e = error_of(std::string(kScene) + "\n[physics2]\nx = 1\n");
   EXPECT_NE(e.find("scene.toml"), std::string::npos) << e;
   EXPECT_NE(e.find("physics2"), std::string::npos) << e;
-  const std::string e2 = error_of(std::string(kScene).replace(std::string(kScene).find("gamma"), 5, "gama"));
+  const std::string e2 =
+      error_of(std::string(kScene).replace(std::string(kScene).find("gamma"), 5, "gama"));
   EXPECT_NE(e2.find("physics.gama"), std::string::npos) << e2;
 }
 
@@ -60,13 +60,15 @@ TEST(Scene, NonFiniteNumbersAreErrors) {
     EXPECT_NE(e.find("key 'time.t_end' = " + std::string(v)), std::string::npos) << e;
     EXPECT_NE(e.find("finite"), std::string::npos) << e;
   }
-  const std::string e = error_of(kScene, {"dissipation.K_max=inf"});  // unbounded key, still refused
+  const std::string e =
+      error_of(kScene, {"dissipation.K_max=inf"});  // unbounded key, still refused
   EXPECT_NE(e.find("dissipation.K_max"), std::string::npos) << e;
   EXPECT_NE(error_of(kScene, {"verify.full=[100, nan]"}).find("verify.full"), std::string::npos);
 }
 
 TEST(Scene, FractionsAreParsedWhole) {
-  for (const char* g : {"\"5/3x\"", "\"5//3\"", "\"/3\"", "\"1/\"", "\"inf/1\"", "\"\"", "\" 5/3\""}) {
+  for (const char* g :
+       {"\"5/3x\"", "\"5//3\"", "\"/3\"", "\"1/\"", "\"inf/1\"", "\"\"", "\" 5/3\""}) {
     const std::string e = error_of(kScene, {std::string("physics.gamma=") + g});
     EXPECT_NE(e.find("physics.gamma"), std::string::npos) << g << ": " << e;
   }
@@ -80,10 +82,14 @@ TEST(Scene, KeysOfAnotherSetUpTypeAreErrors) {
   EXPECT_NE(e.find("key 'initial.lorentz' = 5"), std::string::npos) << e;
   EXPECT_NE(e.find("initial.type = 'riemann'"), std::string::npos) << e;
   EXPECT_NE(e.find("'wall_inflow'"), std::string::npos) << e;
-  EXPECT_NE(error_of(kScene, {"initial.position=[0.5]"}).find("'test_particle'"), std::string::npos);
+  EXPECT_NE(error_of(kScene, {"initial.position=[0.5]"}).find("'test_particle'"),
+            std::string::npos);
   // Keys of several types name them all; the placement keys serve every SPH set-up.
-  EXPECT_NE(error_of(kScene, {"initial.P=1"}).find("'sine', 'square', 'wall_inflow', 'noh'"), std::string::npos);
-  EXPECT_EQ(error_of(kScene, {"initial.thermal=entropy", "initial.seed=3", "initial.nu_exponent=0.2"}), "");
+  EXPECT_NE(error_of(kScene, {"initial.P=1"}).find("'sine', 'square', 'wall_inflow', 'noh'"),
+            std::string::npos);
+  EXPECT_EQ(
+      error_of(kScene, {"initial.thermal=entropy", "initial.seed=3", "initial.nu_exponent=0.2"}),
+      "");
 }
 
 TEST(Scene, MalformedTomlQuotesTheLine) {
@@ -110,7 +116,8 @@ TEST(Scene, BadValuesNameTheKeyAndValue) {
 }
 
 TEST(Scene, OverridesApplyAndUnknownOverridesFail) {
-  const Scene s = parse_scene(kScene, "scene.toml", {"physics.kernel=wendland-c2", "initial.particles=64"});
+  const Scene s =
+      parse_scene(kScene, "scene.toml", {"physics.kernel=wendland-c2", "initial.particles=64"});
   EXPECT_EQ(s.kernel, "wendland-c2");
   EXPECT_EQ(s.initial.particles, 64);
   EXPECT_NE(s.text.find("wendland-c2"), std::string::npos);
@@ -132,8 +139,8 @@ namespace {
 // 2-D/3-D keys: vector lengths, speeds as vectors, axes beyond the dimension, 1-D-only and
 // multi-D-only keys, each named with its value.
 TEST(Scene, MultiDimensionalKeysAreCheckedNamingTheKey) {
-  const std::vector<std::string> two_d{"physics.dimension=2", "domain.bottom=periodic", "domain.top=periodic",
-                                       "initial.placement=uniform"};
+  const std::vector<std::string> two_d{"physics.dimension=2", "domain.bottom=periodic",
+                                       "domain.top=periodic", "initial.placement=uniform"};
   const auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> all = two_d;
     all.insert(all.end(), extra.begin(), extra.end());

@@ -1,11 +1,11 @@
 // The SR-SPH evolution (solver/simulation.hpp): lattice density, exact conservation with
 // dissipation on, walls, grad-h terms, 2-D/3-D reachability, failure diagnosis.
-#include "relsph/solver/simulation.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+
+#include "relsph/solver/simulation.hpp"
 
 namespace relsph::solver {
 namespace {
@@ -41,7 +41,8 @@ SolverParams params_1d(BoundaryKind left, BoundaryKind right, double eta = 1.0) 
 
 TEST(Simulation, UniformPeriodicLatticeHasTheInputDensityEverywhere) {
   for (double eta : {1.0, 2.0}) {
-    Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0}, params_1d(BoundaryKind::Periodic, BoundaryKind::Periodic, eta),
+    Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0},
+                               params_1d(BoundaryKind::Periodic, BoundaryKind::Periodic, eta),
                                lattice_1d(64, 0.0, 1.0, 3.0, 1.0, eta));
     for (std::size_t i = 0; i < 64; ++i) {
       EXPECT_NEAR(sim.particles().N[i], 3.0, 3e-10) << i;
@@ -78,7 +79,8 @@ TEST_P(PeriodicRandomBox, ConservesExactly) {
   const Totals<1> t0 = sim.totals();
   for (int k = 0; k < 400; ++k) sim.step(1.0);
   const Totals<1> t1 = sim.totals();
-  EXPECT_NEAR(t1.baryons, t0.baryons, 1e-14 * t0.baryons);  // summed in another order after re-sorting
+  EXPECT_NEAR(t1.baryons, t0.baryons,
+              1e-14 * t0.baryons);  // summed in another order after re-sorting
   EXPECT_LT(std::abs(t1.momentum[0] - t0.momentum[0]) / t0.energy, 1e-12);
   EXPECT_LT(std::abs(t1.energy - t0.energy) / t0.energy, 1e-12);
   // The dissipation was active: the random flow has produced shocks.
@@ -120,7 +122,8 @@ TEST(Simulation, DensityJumpsCrossingThePeriodConserveExactly) {
 }
 
 TEST(Simulation, GasAtRestBetweenWallsStaysAtRest) {
-  Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0}, params_1d(BoundaryKind::Wall, BoundaryKind::Wall),
+  Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0},
+                             params_1d(BoundaryKind::Wall, BoundaryKind::Wall),
                              lattice_1d(50, 0.0, 1.0, 1.0, 1.0, 1.0));
   for (int k = 0; k < 50; ++k) sim.step(1.0);
   for (std::size_t i = 0; i < 50; ++i) {
@@ -135,14 +138,16 @@ TEST(Simulation, GradHFactorMatchesFiniteDifferenceOfTheDensitySum) {
   std::uniform_real_distribution<double> jitter(-0.3, 0.3);
   ParticleSet<1> p = lattice_1d(40, 0.0, 1.0, 1.0, 1.0, 1.0);
   for (std::size_t i = 0; i < 40; ++i) p.x[i][0] += jitter(rng) / 40.0;
-  Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0}, params_1d(BoundaryKind::Periodic, BoundaryKind::Periodic),
+  Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0},
+                             params_1d(BoundaryKind::Periodic, BoundaryKind::Periodic),
                              std::move(p));
   const ParticleSet<1>& q = sim.particles();
   using Ops = KernelOps<CubicSpline<1>, 1>;
   for (std::size_t a = 5; a < 35; ++a) {
     const auto density = [&](double h) {
       double s = 0.0;
-      for (std::size_t b = 0; b < q.size(); ++b) s += q.nu[b] * Ops::value(std::abs(q.x[a][0] - q.x[b][0]), h);
+      for (std::size_t b = 0; b < q.size(); ++b)
+        s += q.nu[b] * Ops::value(std::abs(q.x[a][0] - q.x[b][0]), h);
       return s;
     };
     const double h = q.h[a];
@@ -199,13 +204,14 @@ TEST(Simulation, TwoAndThreeDimensionsRunTheSameLoops) {
 TEST(Simulation, ColdGasNextToExtremePressureStaysAdmissible) {
   ParticleSet<1> p = lattice_1d(40, 0.0, 1.0, 1.0, 1e-10, 1.0);
   for (std::size_t i = 0; i < 20; ++i) p.P[i] = 1e10;
-  Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0}, params_1d(BoundaryKind::Wall, BoundaryKind::Wall),
-                             std::move(p));
+  Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0},
+                             params_1d(BoundaryKind::Wall, BoundaryKind::Wall), std::move(p));
   for (int k = 0; k < 40; ++k) sim.step(1.0);
   for (std::size_t i = 0; i < 40; ++i) {
     EXPECT_TRUE(std::isfinite(sim.particles().eps[i]));
     EXPECT_GE(sim.particles().P[i], 0.0);
-    EXPECT_GE(sim.particles().eps[i], std::sqrt(1.0 + sim.particles().S[i].squaredNorm()) * (1.0 - 1e-14));
+    EXPECT_GE(sim.particles().eps[i],
+              std::sqrt(1.0 + sim.particles().S[i].squaredNorm()) * (1.0 - 1e-14));
   }
   EXPECT_GT(sim.counters().admissibility_limited + sim.counters().rejected, 0);
   EXPECT_EQ(sim.counters().cold_floor, 0);
@@ -215,8 +221,8 @@ TEST(Simulation, UnphysicalInitialStateIsRejectedNamingTheParticle) {
   ParticleSet<1> p = lattice_1d(20, 0.0, 1.0, 1.0, 1.0, 1.0);
   p.P[7] = -1.0;
   try {
-    Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0}, params_1d(BoundaryKind::Wall, BoundaryKind::Wall),
-                               std::move(p));
+    Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0},
+                               params_1d(BoundaryKind::Wall, BoundaryKind::Wall), std::move(p));
     FAIL() << "accepted a negative pressure";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("particle 7"), std::string::npos) << e.what();
@@ -281,7 +287,8 @@ void multi_d_thread_independence() {
     for (std::size_t i = 0; i < n; ++i) {
       std::size_t rest = i;
       for (int d = 0; d < D; ++d) {
-        p.x[i][d] = (static_cast<double>(rest % static_cast<std::size_t>(side)) + 0.5 + jitter(rng)) / side;
+        p.x[i][d] =
+            (static_cast<double>(rest % static_cast<std::size_t>(side)) + 0.5 + jitter(rng)) / side;
         rest /= static_cast<std::size_t>(side);
         p.v[i][d] = vel(rng) / D;
       }
@@ -296,10 +303,12 @@ void multi_d_thread_independence() {
     SolverParams s;
     s.eta = 1.2;
     s.threads = threads;
-    for (int d = 0; d < D; ++d) s.domain.axis[static_cast<std::size_t>(d)] = {0.0, 1.0, BoundaryKind::Periodic, BoundaryKind::Periodic};
+    for (int d = 0; d < D; ++d)
+      s.domain.axis[static_cast<std::size_t>(d)] = {0.0, 1.0, BoundaryKind::Periodic,
+                                                    BoundaryKind::Periodic};
     s.domain.axis[1] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
-    Simulation<Physics<D, CubicSpline, IdealGasEos, SwitchedDissipation, true>> sim(IdealGasEos{5.0 / 3.0}, s,
-                                                                                   std::move(p));
+    Simulation<Physics<D, CubicSpline, IdealGasEos, SwitchedDissipation, true>> sim(
+        IdealGasEos{5.0 / 3.0}, s, std::move(p));
     for (int k = 0; k < 10; ++k) sim.step(1.0);  // re-ordered along the Morton curve at 0 and 8
     return sim.particles();
   };

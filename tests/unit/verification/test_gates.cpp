@@ -68,8 +68,9 @@ TEST(Gates, ShockTubeWithoutDissipationFails) {
 
 TEST(Gates, TightenedBoundsFailAndPassingBoundsPass) {
   // The sine advection at 400 particles reaches L1(n) ~ 2.1e-5: a bound of 1e-6 must fail.
-  const fs::path bad = scene_variant("sine_advection", "tight",
-                                     {{"n = 2.6e-05", "n = 1e-06"}, {"quick = \\[200, 400, 800\\]", "quick = [200, 400]"}});
+  const fs::path bad = scene_variant(
+      "sine_advection", "tight",
+      {{"n = 2.6e-05", "n = 1e-06"}, {"quick = \\[200, 400, 800\\]", "quick = [200, 400]"}});
   EXPECT_EQ(run_harness(options(bad)), 1);
   const auto m = nlohmann::json::parse(read(bad / "report" / "metrics.json"));
   bool found = false;
@@ -81,12 +82,14 @@ TEST(Gates, TightenedBoundsFailAndPassingBoundsPass) {
     }
   }
   EXPECT_TRUE(found);
-  const fs::path good = scene_variant("sine_advection", "good", {{"quick = \\[200, 400, 800\\]", "quick = [200, 400]"}});
+  const fs::path good = scene_variant("sine_advection", "good",
+                                      {{"quick = \\[200, 400, 800\\]", "quick = [200, 400]"}});
   EXPECT_EQ(run_harness(options(good)), 0);
 }
 
 TEST(Gates, RegressionAgainstABaselineDetectsGrowth) {
-  const fs::path dir = scene_variant("simple_wave", "regress", {{"quick = \\[200, 400, 800\\]", "quick = [200, 400]"}});
+  const fs::path dir = scene_variant("simple_wave", "regress",
+                                     {{"quick = \\[200, 400, 800\\]", "quick = [200, 400]"}});
   HarnessOptions o = options(dir);
   o.baseline = dir / "baseline.json";
   o.bless = true;
@@ -111,17 +114,20 @@ TEST(Gates, BeyondTheStabilityLimitFailsAsDeclared) {
   // rejected steps are the diagnosis. Declared as expected, the scene passes; at CFL 0.6 the
   // same declaration fails, because nothing was rejected.
   const auto variant = [](const std::string& cfl, const std::string& tag) {
-    return scene_variant("shocktube_mild", tag,
-                         {{"cfl = 0\\.6", "cfl = " + cfl},
-                          {"quick = \\[200, 400, 800\\]", "quick = [400]\nexpect_failure = \"rejected_steps\""},
-                          {"\\[verify\\.min_order\\]", "[verify.max_counters]\nrejected_steps = 0\n\n[verify.min_order]"}});
+    return scene_variant(
+        "shocktube_mild", tag,
+        {{"cfl = 0\\.6", "cfl = " + cfl},
+         {"quick = \\[200, 400, 800\\]", "quick = [400]\nexpect_failure = \"rejected_steps\""},
+         {"\\[verify\\.min_order\\]",
+          "[verify.max_counters]\nrejected_steps = 0\n\n[verify.min_order]"}});
   };
   const fs::path beyond = variant("3.0", "cfl3");
   EXPECT_EQ(run_harness(options(beyond)), 0);
   const auto m = nlohmann::json::parse(read(beyond / "report" / "metrics.json"));
   bool diagnosed = false;
   for (const auto& g : m["scenes"]["shocktube_mild"]["gates"]) {
-    if (g["name"] == "rejected_steps at N=400") diagnosed = !g["pass"].get<bool>() && g["value"].get<double>() > 0.0;
+    if (g["name"] == "rejected_steps at N=400")
+      diagnosed = !g["pass"].get<bool>() && g["value"].get<double>() > 0.0;
   }
   EXPECT_TRUE(diagnosed);
   EXPECT_EQ(run_harness(options(variant("0.6", "cfl06"))), 1);

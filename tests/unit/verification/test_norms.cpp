@@ -1,15 +1,15 @@
 // The error measures (verification/norms.hpp) on synthetic data with a known error and order.
-#include "relsph/verification/norms.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
 #include "relsph/exact/eos.hpp"
 #include "relsph/exact/sr_riemann.hpp"
 #include "relsph/solver/errors.hpp"
+#include "relsph/verification/norms.hpp"
 
 namespace relsph::verification {
 namespace {
@@ -88,7 +88,7 @@ TEST(Norms, FirstOrderErrorsGiveOrderOne) {
 TEST(Norms, FrozenParticlesAndRegionsAreExcludedAsDeclared) {
   const SmoothReference ref;
   solver::ParticleTable t = perturbed(ref, 100, 0.0, 1.0);
-  t.v[3] += 1.0;   // a wrong value on a frozen particle
+  t.v[3] += 1.0;  // a wrong value on a frozen particle
   t.frozen[3] = 1;
   t.v[90] += 1.0;  // a wrong value outside the region
   NormOptions o;
@@ -118,6 +118,37 @@ TEST(Norms, TimeToErrorInterpolatesLogLog) {
   const TimeToError beyond = time_to_error(n, t, e, 1.25e-3);  // N = 8000, t = 64
   EXPECT_TRUE(beyond.extrapolated);
   EXPECT_NEAR(beyond.wall_seconds, 64.0, 1e-9);
+}
+
+TEST(Norms, TimeToErrorExtrapolatesAtMostOneDoubling) {
+  const std::vector<double> n{500, 1000, 2000, 4000};
+  const std::vector<double> t{0.25, 1.0, 4.0, 16.0};
+  const std::vector<double> e{2e-2, 1e-2, 5e-3, 2.5e-3};
+  // One doubling past either end is extrapolated; two are refused.
+  const TimeToError fine = time_to_error(n, t, e, 1.25e-3);  // N = 8000
+  EXPECT_TRUE(fine.reached);
+  EXPECT_NEAR(fine.particles, 8000.0, 1e-6);
+  const TimeToError too_fine = time_to_error(n, t, e, 6.25e-4);  // N = 16000
+  EXPECT_FALSE(too_fine.reached);
+  EXPECT_TRUE(std::isnan(too_fine.wall_seconds));
+  EXPECT_TRUE(std::isnan(too_fine.particles));
+  EXPECT_NE(too_fine.note.find("one doubling"), std::string::npos);
+  const TimeToError coarse = time_to_error(n, t, e, 4e-2);  // N = 250
+  EXPECT_TRUE(coarse.reached);
+  EXPECT_NEAR(coarse.wall_seconds, 0.0625, 1e-12);
+  EXPECT_FALSE(time_to_error(n, t, e, 8e-2).reached);  // N = 125
+  // A broken build: the errors barely fall at the end (the old extrapolation gave 1e87 particles).
+  const std::vector<double> flat{2e-2, 1e-2, 9.0e-3, 8.99e-3};
+  const TimeToError broken = time_to_error(n, t, flat, 1e-3);
+  EXPECT_FALSE(broken.reached);
+  EXPECT_TRUE(std::isnan(broken.wall_seconds));
+  // Errors that rise at the end are never extrapolated.
+  const std::vector<double> rising{2e-2, 1e-2, 5e-3, 6e-3};
+  EXPECT_FALSE(time_to_error(n, t, rising, 1e-3).reached);
+  EXPECT_NE(time_to_error(n, t, rising, 1e-3).note.find("do not fall"), std::string::npos);
+  // A failed run (NaN error) gives no time to error.
+  const std::vector<double> nan_error{2e-2, std::numeric_limits<double>::quiet_NaN(), 5e-3, 2.5e-3};
+  EXPECT_FALSE(time_to_error(n, t, nan_error, 7e-3).reached);
 }
 
 }  // namespace
@@ -196,7 +227,8 @@ TEST(Norms, AFrontWindowNeedsExactlyOneCrossing) {
   } catch (const solver::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("3 times"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(check_front_window(ref, 0.0, "N", 0.2, 0.45), solver::InputError);  // no jump: 1 to 1
+  EXPECT_THROW(check_front_window(ref, 0.0, "N", 0.2, 0.45),
+               solver::InputError);  // no jump: 1 to 1
 }
 
 // The Riemann problem made periodic (initial.waves): Marti & Mueller problem 1 on the line of
@@ -209,7 +241,8 @@ name = "periodic_riemann"
 dimension = 2
 gamma = "5/3"
 [time]
-t_end = )" + std::to_string(t_end) + R"(
+t_end = )" +
+         std::to_string(t_end) + R"(
 [domain]
 xmax = 4.0
 left = "periodic"
@@ -222,8 +255,10 @@ type = "riemann"
 particles = 16
 placement = "uniform"
 waves = [1, 1]
-x0 = )" + std::to_string(x0) + R"(
-left = { N = 10.0, P = 13.333333333333334, v = )" + std::to_string(v_left) + R"( }
+x0 = )" + std::to_string(x0) +
+         R"(
+left = { N = 10.0, P = 13.333333333333334, v = )" +
+         std::to_string(v_left) + R"( }
 right = { N = 1.0, P = 1e-6, v = 0.0 }
 [verify]
 reference = "riemann"
@@ -233,11 +268,14 @@ reference = "riemann"
 struct PeriodicRiemannCase {
   double period = 4.0 / std::sqrt(5.0);
   double x0 = 0.8;
-  exact::FlowState left{10.0 / (1.0 / std::sqrt(1.0 - 0.01)), 13.333333333333334, std::atanh(0.1), 0.0};
+  exact::FlowState left{10.0 / (1.0 / std::sqrt(1.0 - 0.01)), 13.333333333333334, std::atanh(0.1),
+                        0.0};
   exact::FlowState right{1.0, 1e-6, 0.0, 0.0};
   exact::RiemannSolver a{exact::make_eos("ideal", 5.0 / 3.0), left, right};  // at x0
   exact::RiemannSolver b{exact::make_eos("ideal", 5.0 / 3.0), right, left};  // at 0 = period
-  static double outer(const exact::Wave& w) { return w.kind == exact::WaveKind::Shock ? w.speed : w.head; }
+  static double outer(const exact::Wave& w) {
+    return w.kind == exact::WaveKind::Shock ? w.speed : w.head;
+  }
   // A's right front meets B's left front across the right state, or B's right front meets A's
   // left front across the left state.
   double meeting_time() const {
@@ -252,7 +290,8 @@ TEST(PeriodicRiemann, IsPeriodicAndEachHalfIsTheSingleRiemannSolution) {
   ASSERT_EQ(c.b.pattern(), "SR");
   const double t = 0.3;
   ASSERT_LT(t, c.meeting_time());
-  const solver::Scene scene = solver::parse_scene(periodic_riemann_scene(t, c.x0, 0.1), "periodic.toml");
+  const solver::Scene scene =
+      solver::parse_scene(periodic_riemann_scene(t, c.x0, 0.1), "periodic.toml");
   ASSERT_NEAR(scene.line.length(), c.period, 1e-14);
   const auto ref = make_exact_reference(scene);
   const auto same = [](const SampledState& p, const SampledState& q, double tol) {
@@ -305,7 +344,8 @@ TEST(PeriodicRiemann, IsPeriodicAndEachHalfIsTheSingleRiemannSolution) {
   // Every shock and contact of both solutions is listed, with images one period away.
   const std::vector<double> jumps = ref->discontinuities(t);
   const auto listed = [&](double x) {
-    return std::any_of(jumps.begin(), jumps.end(), [&](double j) { return std::abs(j - x) < 1e-12; });
+    return std::any_of(jumps.begin(), jumps.end(),
+                       [&](double j) { return std::abs(j - x) < 1e-12; });
   };
   EXPECT_TRUE(listed(c.x0 + c.a.right_wave().speed * t));
   EXPECT_TRUE(listed(c.x0 + c.a.star().vx * t));
@@ -319,7 +359,8 @@ TEST(PeriodicRiemann, RefusesAnEndTimeAtOrAfterTheWavesMeet) {
   const PeriodicRiemannCase c;
   const double meet = c.meeting_time();
   const auto build = [&](double t_end) {
-    return make_exact_reference(solver::parse_scene(periodic_riemann_scene(t_end, c.x0, 0.1), "periodic.toml"));
+    return make_exact_reference(
+        solver::parse_scene(periodic_riemann_scene(t_end, c.x0, 0.1), "periodic.toml"));
   };
   EXPECT_NO_THROW(build(meet - 1e-5));
   EXPECT_THROW(build(meet + 1e-5), solver::InputError);
@@ -335,7 +376,8 @@ TEST(PeriodicRiemann, RefusesAnEndTimeAtOrAfterTheWavesMeet) {
   // §6.2.2) meet first, at t = (period/2) / (2 x 0.828) = 0.540.
   const double p = 4.0 / std::sqrt(5.0);
   const auto at_rest = [&](double t_end) {
-    return make_exact_reference(solver::parse_scene(periodic_riemann_scene(t_end, 0.5 * p, 0.0), "rest.toml"));
+    return make_exact_reference(
+        solver::parse_scene(periodic_riemann_scene(t_end, 0.5 * p, 0.0), "rest.toml"));
   };
   EXPECT_NO_THROW(at_rest(0.5));
   EXPECT_THROW(at_rest(0.545), solver::InputError);
@@ -343,7 +385,8 @@ TEST(PeriodicRiemann, RefusesAnEndTimeAtOrAfterTheWavesMeet) {
 
 TEST(PeriodicRiemann, SceneKeysAreChecked) {
   // x0 lies on the profile line [0, period), and the periodic problem needs the uniform lattice.
-  EXPECT_THROW(solver::parse_scene(periodic_riemann_scene(0.3, 1.9, 0.0), "s.toml"), solver::InputError);
+  EXPECT_THROW(solver::parse_scene(periodic_riemann_scene(0.3, 1.9, 0.0), "s.toml"),
+               solver::InputError);
   std::string equal_nu = periodic_riemann_scene(0.3, 0.8, 0.0);
   equal_nu.replace(equal_nu.find("\"uniform\""), 9, "\"equal_nu\"");
   EXPECT_THROW(solver::parse_scene(equal_nu, "s.toml"), solver::InputError);

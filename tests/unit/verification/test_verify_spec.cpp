@@ -1,10 +1,9 @@
 // The [verify] block (verification/verify_spec.hpp): the new gate kinds are read and checked,
 // and bad values name the file and the key.
-#include "relsph/verification/verify_spec.hpp"
-
 #include <gtest/gtest.h>
 
 #include "relsph/solver/errors.hpp"
+#include "relsph/verification/verify_spec.hpp"
 
 namespace relsph::verification {
 namespace {
@@ -41,10 +40,11 @@ std::string error_of(const std::string& extra) {
 }
 
 TEST(VerifySpec, ReadsFrontsCountersAndExpectedFailures) {
-  const VerifySpec s = read_verify_spec(solver::parse_scene(
-      kScene + "[[verify.front]]\nname = \"shock\"\nfield = \"N\"\nwindow = [0.7, 0.95]\nmax_offset = 0.001\n"
-               "[verify.max_counters]\nrejected_steps = 0\ncold_floor = 3\n",
-      "scene.toml"));
+  const VerifySpec s = read_verify_spec(
+      solver::parse_scene(kScene + "[[verify.front]]\nname = \"shock\"\nfield = \"N\"\nwindow = "
+                                   "[0.7, 0.95]\nmax_offset = 0.001\n"
+                                   "[verify.max_counters]\nrejected_steps = 0\ncold_floor = 3\n",
+                          "scene.toml"));
   ASSERT_EQ(s.fronts.size(), 1u);
   EXPECT_EQ(s.fronts[0].name, "shock");
   EXPECT_EQ(s.fronts[0].window_min, 0.7);
@@ -56,10 +56,12 @@ TEST(VerifySpec, ReadsFrontsCountersAndExpectedFailures) {
 }
 
 TEST(VerifySpec, BadGatesNameTheFileAndKey) {
-  const std::string reversed = error_of("[[verify.front]]\nfield = \"N\"\nwindow = [0.9, 0.8]\nmax_offset = 0.001\n");
+  const std::string reversed =
+      error_of("[[verify.front]]\nfield = \"N\"\nwindow = [0.9, 0.8]\nmax_offset = 0.001\n");
   EXPECT_NE(reversed.find("scene.toml"), std::string::npos) << reversed;
   EXPECT_NE(reversed.find("verify.front"), std::string::npos) << reversed;
-  const std::string field = error_of("[[verify.front]]\nfield = \"rho\"\nwindow = [0.7, 0.8]\nmax_offset = 0.001\n");
+  const std::string field =
+      error_of("[[verify.front]]\nfield = \"rho\"\nwindow = [0.7, 0.8]\nmax_offset = 0.001\n");
   EXPECT_NE(field.find("rho"), std::string::npos) << field;
   const std::string offset = error_of("[[verify.front]]\nfield = \"N\"\nwindow = [0.7, 0.8]\n");
   EXPECT_NE(offset.find("max_offset"), std::string::npos) << offset;

@@ -46,7 +46,8 @@ class Eos {
   double riemann_invariant_integral_numerical(double rho, double p) const;
   double taub_enthalpy_excess_numerical(double rho_a, double p_a, double p_b) const;
   double isentrope_pressure_numerical(double rho0, double p0, double rho) const;
-  double isentrope_pressure_with_invariant_numerical(double rho0, double p0, double invariant) const;
+  double isentrope_pressure_with_invariant_numerical(double rho0, double p0,
+                                                     double invariant) const;
 
   double enthalpy(double rho, double p) const { return 1.0 + enthalpy_excess(rho, p); }
   double sound_speed(double rho, double p) const;

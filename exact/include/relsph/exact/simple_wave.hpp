@@ -44,8 +44,8 @@ class SimpleWave {
   static SimpleWave isentropic_pulse(double gamma, const IsentropicPulse& pulse);
   /// Scene 7: a periodic velocity bump v0(x) = v_max sin^2(pi (x - xmin)/(xmax - xmin)) on gas
   /// that is at rest with (rho_ref, p_ref) where v = 0; ideal gas of index gamma.
-  static SimpleWave periodic_velocity_bump(double gamma, double rho_ref, double p_ref,
-                                           double v_max, double xmin, double xmax);
+  static SimpleWave periodic_velocity_bump(double gamma, double rho_ref, double p_ref, double v_max,
+                                           double xmin, double xmax);
 
   double j_minus() const { return j_minus_; }
   /// Initial state at x0 (wrapped into the domain when periodic).

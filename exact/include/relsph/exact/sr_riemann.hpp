@@ -9,8 +9,9 @@
 // exact for Lorentz factors of 10^6 and more:
 //  * shock (p > p_a): Taub adiabat for h_b; with ut = 0 the relative Lorentz factor is
 //    W_rel^2 = (e_a + p_b)(e_b + p_a) / ((e_a + p_a)(e_b + p_b)), e = rho h - p (no cancellation);
-//    with ut != 0 the relative velocity follows from the mass flux j^2 = [p]/(h_a/rho_a - h_b/rho_b)
-//    and the shock speed V = ±|j| / sqrt(j^2 + rho_a^2 W_a^2) as v = [p] / (V (rho_a h_a W_a^2 + [p]));
+//    with ut != 0 the relative velocity follows from the mass flux j^2 = [p]/(h_a/rho_a -
+//    h_b/rho_b) and the shock speed V = ±|j| / sqrt(j^2 + rho_a^2 W_a^2) as v = [p] / (V (rho_a h_a
+//    W_a^2 + [p]));
 //  * rarefaction (p < p_a): isentropic, with
 //      d phi/d p = ∓ sqrt(h^2 + A^2 (1 - c_s^2)) / (rho c_s (h^2 + A^2)),  A = h ut,
 //    which for A = 0 integrates to the Riemann invariant phi ± I(rho, p).

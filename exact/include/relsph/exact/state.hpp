@@ -44,11 +44,11 @@ struct FlowState {
 
 /// A solution value at one point.
 struct SampledState {
-  double rho = 0.0;  ///< rest-frame density
-  double p = 0.0;    ///< pressure
-  double vx = 0.0;   ///< normal velocity
-  double vt = 0.0;   ///< tangential velocity
-  double W = 1.0;    ///< Lorentz factor
+  double rho = 0.0;                     ///< rest-frame density
+  double p = 0.0;                       ///< pressure
+  double vx = 0.0;                      ///< normal velocity
+  double vt = 0.0;                      ///< tangential velocity
+  double W = 1.0;                       ///< Lorentz factor
   double N() const { return W * rho; }  ///< computing-frame density
 
   static SampledState from_flow(const FlowState& f) {

@@ -64,7 +64,9 @@ DensityStats solve_density(ParticleSet<D>& p, const Nb& nb, double eta, int thre
       const double norm = Ops::norm(hinv);
       double s0 = 0.0;
       double s1 = 0.0;
-      nb.for_each_with_distance(rg, xa, [&](std::size_t b, double r) { density_pair<Kernel, D>(r, hinv, p.nu[b], s0, s1); });
+      nb.for_each_with_distance(rg, xa, [&](std::size_t b, double r) {
+        density_pair<Kernel, D>(r, hinv, p.nu[b], s0, s1);
+      });
       w_sum = norm * s0;
       dw_sum = -norm * hinv * s1;
     };

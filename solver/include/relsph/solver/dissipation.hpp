@@ -20,13 +20,13 @@
 namespace relsph::solver {
 
 struct DissipationParams {
-  double K = 0.5;              ///< constant scheme: the dissipation parameter
-  double K_min = 0.0;          ///< switch: floor the parameter decays to
-  double K_max = 1.0;          ///< switch: ceiling of the triggers
-  double decay = 20.0;         ///< switch: tau = decay h / min v_sig (Rosswog 2010: 20)
-  double A_shock = 0.8;        ///< switch: K_shock = K_max A/(A_shock + A), A = h |grad N|/N
-  double A_noise = 5.0;        ///< switch: K_noise = K_max A/(A_noise + A)
-  double noise_floor = 1e-3;   ///< switch: noise trigger only where sum |div v| > floor c_s/h
+  double K = 0.5;             ///< constant scheme: the dissipation parameter
+  double K_min = 0.0;         ///< switch: floor the parameter decays to
+  double K_max = 1.0;         ///< switch: ceiling of the triggers
+  double decay = 20.0;        ///< switch: tau = decay h / min v_sig (Rosswog 2010: 20)
+  double A_shock = 0.8;       ///< switch: K_shock = K_max A/(A_shock + A), A = h |grad N|/N
+  double A_noise = 5.0;       ///< switch: K_noise = K_max A/(A_noise + A)
+  double noise_floor = 1e-3;  ///< switch: noise trigger only where sum |div v| > floor c_s/h
   /// switch: the shock trigger needs -div v > shock_floor c_s/h, so that round-off motion in a
   /// smooth flow does not count as compression (sine advection at 400 particles: L1(n) 1.8e-4
   /// with no floor, against 2.1e-5 without dissipation).

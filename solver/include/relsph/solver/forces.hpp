@@ -34,7 +34,8 @@ struct Derivatives {
 /// sigma/h^(D+1), P/(N^2 Omega) and, in 1-D, the extreme signal speed (even in v_par, since the
 /// line of sight is ±x).
 template <class Physics>
-void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors<Physics::D>& f, int threads) {
+void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors<Physics::D>& f,
+                           int threads) {
   constexpr int D = Physics::D;
   using Ops = KernelOps<typename Physics::Kernel, D>;
   const std::size_t total = p.size();
@@ -57,7 +58,8 @@ void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors<Physic
       const LocalMetric<D>& m = (*f.metric)[i];
       f.pressure_term[i] *= m.sqrt_minus_g();
       if constexpr (D == 1) {
-        f.alpha[i] = extreme_coordinate_signal_speed<D>(m, p.v[i], p.gamma[i], p.cs[i], Vec<D>::Ones());
+        f.alpha[i] =
+            extreme_coordinate_signal_speed<D>(m, p.v[i], p.gamma[i], p.cs[i], Vec<D>::Ones());
       }
     }
   }
@@ -66,8 +68,8 @@ void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors<Physic
 /// The metric source terms of particle a (metric_terms.hpp): + (sqrt(-g)/(2N*)) T d_i g in
 /// dS_i/dt and - (sqrt(-g)/(2N*)) T d_t g in deps^/dt (SPEC.md §3).
 template <class Physics>
-void add_metric_source(const ParticleSet<Physics::D>& p, const LocalMetric<Physics::D>& m, std::size_t a,
-                       ForceSums<Physics::D>& sum) {
+void add_metric_source(const ParticleSet<Physics::D>& p, const LocalMetric<Physics::D>& m,
+                       std::size_t a, ForceSums<Physics::D>& sum) {
   constexpr int D = Physics::D;
   const double theta = p.gamma[a] / m.alpha;
   const double w = 1.0 + p.y[a];
@@ -92,7 +94,8 @@ void compute_derivatives(const ParticleSet<Physics::D>& p, const Nb& nb,
     ForceSums<D> sum;
     nb.for_each_symmetric(
         a, [&](std::size_t b) { force_pair<Physics>(p, factors, diss, self, b, sum); });
-    if constexpr (!Physics::Metric::is_flat) add_metric_source<Physics>(p, (*factors.metric)[a], a, sum);
+    if constexpr (!Physics::Metric::is_flat)
+      add_metric_source<Physics>(p, (*factors.metric)[a], a, sum);
     if (p.frozen[a]) {
       sum.dS = Vec<D>::Zero();
       sum.deps = 0.0;

@@ -22,8 +22,8 @@ struct InitialProfile {
   std::function<double(double)> pressure;     ///< P(x)
   std::function<double(double)> velocity;     ///< v(x), along the normal
   std::function<double(double)> tangential = [](double) { return 0.0; };  ///< v_t(x) (2-D/3-D)
-  std::function<double(double)> lorentz;      ///< W(x), exact even where v is near 1
-  std::vector<double> breaks;                 ///< discontinuities of the profile
+  std::function<double(double)> lorentz;  ///< W(x), exact even where v is near 1
+  std::vector<double> breaks;             ///< discontinuities of the profile
 };
 
 /// The profile of the scene at resolution `count` (0: initial.particles), which sets the width
@@ -56,7 +56,8 @@ void check_memory(const Scene& scene, long count);
 
 ParticleSet<1> place_particles_1d(const Scene& scene, const InitialProfile& profile, long count);
 template <int D>
-ParticleSet<D> place_particles_multi_d(const Scene& scene, const InitialProfile& profile, long count);
+ParticleSet<D> place_particles_multi_d(const Scene& scene, const InitialProfile& profile,
+                                       long count);
 
 /// The cumulative baryon number ∫_xmin^x N dx on a fine table (exposed for tests).
 class BaryonCumulative {

@@ -24,7 +24,8 @@ std::vector<Configuration> configurations_gr();
 template <class P>
 RunResult run_configuration(const Scene& scene, const RunOptions& options);
 
-template <int D, template <int> class Kernel, class Eos, class Diss, bool GradH, class Metric = Minkowski>
+template <int D, template <int> class Kernel, class Eos, class Diss, bool GradH,
+          class Metric = Minkowski>
 Configuration configuration() {
   return {configuration_key(D, Kernel<D>::name, Eos::name, Diss::name, GradH, Metric::name),
           &run_configuration<Physics<D, Kernel, Eos, Diss, GradH, Metric>>};

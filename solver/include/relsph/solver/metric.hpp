@@ -37,10 +37,10 @@ struct Minkowski {
 /// coordinates for plain and dual scalars, says whether it depends on time, and which run
 /// dimensions its symmetry allows.
 template <class M>
-concept MetricPolicy = M::is_flat || requires(const M& m, const Dual<2>& c, MetricComponents<Dual<2>>& g,
-                                              int dimension) {
+concept MetricPolicy = M::is_flat ||
+    requires(const M& m, const Dual<2>& c, MetricComponents<Dual<2>>& g, int dimension) {
   { M::is_static } -> std::convertible_to<bool>;
-  { m.components(c, c, c, c, g) };
+  {m.components(c, c, c, c, g)};
   { m.dimension_allowed(dimension) } -> std::convertible_to<bool>;
 };
 
@@ -51,10 +51,10 @@ concept MetricPolicy = M::is_flat || requires(const M& m, const Dual<2>& c, Metr
 template <int D>
 struct LocalMetric {
   using Block = Eigen::Matrix<double, D + 1, D + 1>;
-  Block g = Block::Identity();                                ///< g_mu_nu on the block
-  std::array<Block, D + 1> dg{};                              ///< dg[l](m, n) = d_l g_mn
-  std::array<double, D + 1> dlog_sqrt_minus_g{};              ///< d_l ln sqrt(-g) (the full g)
-  double alpha = 1.0;                                         ///< lapse
+  Block g = Block::Identity();                    ///< g_mu_nu on the block
+  std::array<Block, D + 1> dg{};                  ///< dg[l](m, n) = d_l g_mn
+  std::array<double, D + 1> dlog_sqrt_minus_g{};  ///< d_l ln sqrt(-g) (the full g)
+  double alpha = 1.0;                             ///< lapse
   Eigen::Matrix<double, D, 1> beta = Eigen::Matrix<double, D, 1>::Zero();  ///< shift beta^i
   Eigen::Matrix<double, D, D> gamma_inv = Eigen::Matrix<double, D, D>::Identity();  ///< gamma^ij
   double sqrt_gamma = 1.0;  ///< sqrt(det gamma_ij) of the full spatial metric
@@ -76,7 +76,8 @@ LocalMetric<D> metric_at(const M& metric, double t, const Eigen::Matrix<double, 
     for (int j = 0; j <= D; ++j) {
       const T& gij = c[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
       m.g(i, j) = gij.v;
-      for (int l = 0; l <= D; ++l) m.dg[static_cast<std::size_t>(l)](i, j) = gij.d[static_cast<std::size_t>(l)];
+      for (int l = 0; l <= D; ++l)
+        m.dg[static_cast<std::size_t>(l)](i, j) = gij.d[static_cast<std::size_t>(l)];
     }
   }
   const Eigen::Matrix<double, D, D> gamma = m.g.template bottomRightCorner<D, D>();
@@ -89,7 +90,9 @@ LocalMetric<D> metric_at(const M& metric, double t, const Eigen::Matrix<double, 
   for (int k = D + 1; k < 4; ++k) {
     const T& gkk = c[static_cast<std::size_t>(k)][static_cast<std::size_t>(k)];
     transverse *= gkk.v;
-    for (int l = 0; l <= D; ++l) dlog_transverse[static_cast<std::size_t>(l)] += 0.5 * gkk.d[static_cast<std::size_t>(l)] / gkk.v;
+    for (int l = 0; l <= D; ++l)
+      dlog_transverse[static_cast<std::size_t>(l)] +=
+          0.5 * gkk.d[static_cast<std::size_t>(l)] / gkk.v;
   }
   m.sqrt_gamma = std::sqrt(gamma.determinant() * transverse);
   const typename LocalMetric<D>::Block g_inv = m.g.inverse();
@@ -127,7 +130,7 @@ struct StaticLapse {
   static constexpr const char* name = "static_lapse";
   static constexpr bool is_flat = false;
   static constexpr bool is_static = true;
-  double lapse_amplitude = 0.1;  ///< a
+  double lapse_amplitude = 0.1;   ///< a
   double radial_amplitude = 0.2;  ///< b
   static bool dimension_allowed(int) { return true; }
   template <class T>
@@ -169,7 +172,8 @@ struct KerrSchild {
     const T r2 = half + sqrt(half * half + a2 * z * z);
     const T r = sqrt(r2);
     const T f = T(2.0 * mass) * r2 * r / (r2 * r2 + a2 * z * z);
-    const std::array<T, 4> l{T(1.0), (r * x + a * y) / (r2 + a2), (r * y - a * x) / (r2 + a2), z / r};
+    const std::array<T, 4> l{T(1.0), (r * x + a * y) / (r2 + a2), (r * y - a * x) / (r2 + a2),
+                             z / r};
     for (std::size_t i = 0; i < 4; ++i) {
       for (std::size_t j = 0; j < 4; ++j) g[i][j] = f * l[i] * l[j];
     }

@@ -72,8 +72,8 @@ Vec<D> coordinate_velocity(const LocalMetric<D>& m, const Vec<D>& S, double W, d
 /// The source terms per baryon, d_l for l = 0 (t) .. D: (w Theta/2) v^mu v^nu d_l g_mu_nu +
 /// (sqrt(-g) P/N*) d_l ln sqrt(-g). dS_i/dt gains source[i+1], deps^/dt loses source[0].
 template <int D>
-Eigen::Matrix<double, D + 1, 1> metric_source(const LocalMetric<D>& m, const Vec<D>& v, double theta,
-                                              double w, double pressure_per_density) {
+Eigen::Matrix<double, D + 1, 1> metric_source(const LocalMetric<D>& m, const Vec<D>& v,
+                                              double theta, double w, double pressure_per_density) {
   const Eigen::Matrix<double, D + 1, 1> vmu = four_velocity_direction<D>(v);
   Eigen::Matrix<double, D + 1, 1> s;
   for (int l = 0; l <= D; ++l) {
@@ -89,8 +89,8 @@ Eigen::Matrix<double, D + 1, 1> metric_source(const LocalMetric<D>& m, const Vec
 /// V_n = V^e / sqrt(gamma^ee) the component along the unit normal of the local frame.
 /// Returns max(0, lambda+, -lambda-).
 template <int D>
-double extreme_coordinate_signal_speed(const LocalMetric<D>& m, const Vec<D>& v, double W, double cs,
-                                       const Vec<D>& e) {
+double extreme_coordinate_signal_speed(const LocalMetric<D>& m, const Vec<D>& v, double W,
+                                       double cs, const Vec<D>& e) {
   const auto gi = m.gamma_inv;
   const Vec<D> beta = m.beta;
   const Vec<D> V_up = (v + beta) / m.alpha;

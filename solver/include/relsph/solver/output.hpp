@@ -65,6 +65,7 @@ void write_particles_hdf5(const std::filesystem::path& path, const ParticleTable
                           const SnapshotAttributes& attributes);
 
 /// Reads a file written by write_particles_hdf5 (for tests and the harness).
-ParticleTable read_particles_hdf5(const std::filesystem::path& path, SnapshotAttributes* attributes = nullptr);
+ParticleTable read_particles_hdf5(const std::filesystem::path& path,
+                                  SnapshotAttributes* attributes = nullptr);
 
 }  // namespace relsph::solver

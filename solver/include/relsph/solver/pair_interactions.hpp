@@ -70,9 +70,16 @@ struct ForceSelf {
 
 /// Particle a's part of the pair terms, from the stage's factors.
 template <int D>
-inline ForceSelf<D> make_force_self(const ParticleSet<D>& p, const ForceFactors<D>& f, std::size_t a) {
-  return {a, p.x[a], p.v[a], f.hinv[a], f.grad_norm[a], f.pressure_term[a],
-          1.0 / (p.gamma[a] * p.gamma[a]), 1.0 + p.y[a]};
+inline ForceSelf<D> make_force_self(const ParticleSet<D>& p, const ForceFactors<D>& f,
+                                    std::size_t a) {
+  return {a,
+          p.x[a],
+          p.v[a],
+          f.hinv[a],
+          f.grad_norm[a],
+          f.pressure_term[a],
+          1.0 / (p.gamma[a] * p.gamma[a]),
+          1.0 + p.y[a]};
 }
 
 /// The sums of the force loop for particle a.

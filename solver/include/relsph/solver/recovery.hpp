@@ -21,7 +21,7 @@ struct Primitive {
   double gamma = 1.0;  ///< Lorentz factor
   double n = 0.0;      ///< rest-frame density
   double P = 0.0;
-  double u = 0.0;      ///< specific internal energy
+  double u = 0.0;  ///< specific internal energy
   RecoveryStatus status = RecoveryStatus::Ok;
   int iterations = 0;
 };

@@ -16,8 +16,8 @@
 namespace relsph::solver {
 
 struct RunOptions {
-  long particles = 0;               ///< 0: the scene's default resolution
-  std::filesystem::path out_dir;    ///< empty: write nothing
+  long particles = 0;             ///< 0: the scene's default resolution
+  std::filesystem::path out_dir;  ///< empty: write nothing
   int threads = 1;
   /// Stop after this many steps, before t_end, without error (0: run to t_end). For throughput
   /// measurements only.
@@ -38,8 +38,8 @@ struct RunResult {
   double drift_momentum = 0.0;  ///< |Δ Σ nu S| (vector norm) / Σ nu eps(0)
   double drift_energy = 0.0;    ///< |Δ Σ nu eps| / |Σ nu eps(0)|
   RunCounters counters;
-  ParticleTable final_state;    ///< the real particles at the end
-  nlohmann::json summary;       ///< what summary.json holds
+  ParticleTable final_state;  ///< the real particles at the end
+  nlohmann::json summary;     ///< what summary.json holds
 };
 
 /// Runs the scene; writes out_dir/final.h5, out_dir/summary.json and snapshots when out_dir is
@@ -55,6 +55,6 @@ namespace detail {
 std::string configuration_key(int dimension, const std::string& kernel, const std::string& eos,
                               const std::string& dissipation, bool grad_h,
                               const std::string& metric = "minkowski");
-}
+}  // namespace detail
 
 }  // namespace relsph::solver

@@ -76,8 +76,8 @@ RunResult run_test_particle(const Scene& scene, const RunOptions& options) {
     x0[d] = scene.initial.position[static_cast<std::size_t>(d)];
     v0[d] = scene.initial.velocity[static_cast<std::size_t>(d)];
   }
-  TestParticles<D, typename Physics::Metric> tp(make_metric<typename Physics::Metric>(scene), {x0}, {v0},
-                                                scene.integrator);
+  TestParticles<D, typename Physics::Metric> tp(make_metric<typename Physics::Metric>(scene), {x0},
+                                                {v0}, scene.integrator);
   const double E0 = tp.energy(0);
   const double L0 = tp.angular_momentum(0);
   const double dt = scene.dt / static_cast<double>(count);
@@ -93,8 +93,8 @@ RunResult run_test_particle(const Scene& scene, const RunOptions& options) {
   const long steps = std::lround(scene.t_end / dt);
   if (std::abs(static_cast<double>(steps) * dt - scene.t_end) > 1e-9 * scene.t_end) {
     std::ostringstream msg;
-    msg << scene.origin << ": time.t_end = " << scene.t_end << " is not a whole number of steps of time.dt / "
-        << count << " = " << dt;
+    msg << scene.origin << ": time.t_end = " << scene.t_end
+        << " is not a whole number of steps of time.dt / " << count << " = " << dt;
     throw InputError(msg.str());
   }
   if (steps > scene.max_steps) {
@@ -107,7 +107,8 @@ RunResult run_test_particle(const Scene& scene, const RunOptions& options) {
     tp.step(dt);
     if (options.progress && k % 1000 == 0) options.progress(tp.time(), tp.steps(), scene.t_end);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   RunResult r;
   r.scene = scene.name;
   r.particles = 1;
@@ -141,9 +142,11 @@ RunResult run_test_particle(const Scene& scene, const RunOptions& options) {
                {"test_particle", true},
                {"energy", tp.energy(0)},
                {"angular_momentum", tp.angular_momentum(0)},
-               {"conservation", {{"baryons", 0.0}, {"momentum", r.drift_momentum}, {"energy", r.drift_energy}}},
-               {"conservation_note", "test particle: energy is the relative drift of E = -u_t, momentum that of "
-                                     "L = x u_y - y u_x (absolute if L = 0)"},
+               {"conservation",
+                {{"baryons", 0.0}, {"momentum", r.drift_momentum}, {"energy", r.drift_energy}}},
+               {"conservation_note",
+                "test particle: energy is the relative drift of E = -u_t, momentum that of "
+                "L = x u_y - y u_x (absolute if L = 0)"},
                {"physics", {{"metric", scene.metric.type}, {"integrator", scene.integrator}}}};
   if (!options.out_dir.empty()) {
     const fs::path staging = options.out_dir / ".run.partial";
@@ -205,8 +208,8 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
       const auto start = std::chrono::steady_clock::now();
       const double t_end = scene.t_end;
       while (t_end - sim.time() > 1e-12 * t_end) {
-        const double target = next_snapshot < scene.snapshots.size() ? scene.snapshots[next_snapshot]
-                                                                      : t_end;
+        const double target =
+            next_snapshot < scene.snapshots.size() ? scene.snapshots[next_snapshot] : t_end;
         sim.step(target - sim.time());
         if (sim.steps() >= scene.max_steps) {
           std::ostringstream msg;
@@ -240,10 +243,12 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
       r.time = sim.time();
       r.wall_seconds = wall;
       r.particle_updates_per_second =
-          wall > 0.0 ? static_cast<double>(real_particles) * static_cast<double>(r.steps) / wall : 0.0;
+          wall > 0.0 ? static_cast<double>(real_particles) * static_cast<double>(r.steps) / wall
+                     : 0.0;
       r.drift_baryons = relative_drift(t1.baryons, t0.baryons, t0.baryons);
       // Momentum: the norm of the change of the vector sum nu S, relative to the energy.
-      r.drift_momentum = (t1.momentum - t0.momentum).norm() / (std::abs(t0.energy) > 0.0 ? std::abs(t0.energy) : 1.0);
+      r.drift_momentum = (t1.momentum - t0.momentum).norm() /
+                         (std::abs(t0.energy) > 0.0 ? std::abs(t0.energy) : 1.0);
       r.drift_energy = relative_drift(t1.energy, t0.energy, std::abs(t0.energy));
       r.counters = sim.counters();
       r.final_state = tabulate(sim.particles());
@@ -258,10 +263,13 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
           {"dimension", D},
           {"threads", options.threads},
           {"conservation",
-           {{"baryons", r.drift_baryons}, {"momentum", r.drift_momentum}, {"energy", r.drift_energy}}},
-          {"conservation_note", "relative drifts over the run; momentum relative to the total energy; "
-                                "frozen, wall and open ends exchange momentum and energy with the "
-                                "outside, so only periodic runs conserve to round-off"},
+           {{"baryons", r.drift_baryons},
+            {"momentum", r.drift_momentum},
+            {"energy", r.drift_energy}}},
+          {"conservation_note",
+           "relative drifts over the run; momentum relative to the total energy; "
+           "frozen, wall and open ends exchange momentum and energy with the "
+           "outside, so only periodic runs conserve to round-off"},
           {"counters",
            {{"density_iterations", r.counters.density_iterations},
             {"recovery_iterations", r.counters.recovery_iterations},
@@ -271,8 +279,8 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
             {"admissibility_limited_steps", r.counters.admissibility_limited},
             {"rejected_steps", r.counters.rejected}}},
           {"physics",
-           {{"configuration", configuration_key(D, scene.kernel, scene.eos, scene.dissipation, scene.grad_h,
-                                                scene.metric.type)},
+           {{"configuration", configuration_key(D, scene.kernel, scene.eos, scene.dissipation,
+                                                scene.grad_h, scene.metric.type)},
             {"metric", scene.metric.type},
             {"integrator", scene.integrator},
             {"cfl", scene.cfl},
@@ -296,7 +304,8 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
       return r;
     } catch (...) {
       if (writing) fs::remove_all(staging, ec);
-      if (writing && !out_existed) fs::remove(options.out_dir, ec);  // made by this run, still empty
+      if (writing && !out_existed)
+        fs::remove(options.out_dir, ec);  // made by this run, still empty
       throw;
     }
   }

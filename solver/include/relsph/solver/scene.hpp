@@ -2,12 +2,13 @@
 // Scenes are data (DESIGN.md): one TOML file per scene, validated against a schema (unknown
 // sections and keys are errors), with `section.key=value` overrides from the command line. The
 // resolved scene (file plus overrides) is kept as TOML text for every output's provenance.
-#include <filesystem>
+#include <toml++/toml.h>
+
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <string>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "relsph/solver/dissipation.hpp"
@@ -50,7 +51,8 @@ struct ProfileLine {
       return x[0];
     } else {
       double s = 0.0;
-      for (int d = 0; d < D; ++d) s += (x[d] - corner[static_cast<std::size_t>(d)]) * normal[static_cast<std::size_t>(d)];
+      for (int d = 0; d < D; ++d)
+        s += (x[d] - corner[static_cast<std::size_t>(d)]) * normal[static_cast<std::size_t>(d)];
       if (periodic) {
         s = std::fmod(s, length());
         if (s < 0.0) s += length();
@@ -74,19 +76,21 @@ struct InitialState {
   /// Default resolution: 1-D the particle number; 2-D/3-D the lattice count per unit length along
   /// x in the first (left, or mean) state.
   long particles = 0;
-  std::string placement;         ///< equal_nu | uniform | graded
-  std::string lattice = "cubic";  ///< 2-D/3-D: cubic (square in 2-D) | hexagonal (2-D) | close_packed (3-D)
-  std::vector<long> waves;       ///< 2-D/3-D periodic profiles: wavelengths along each axis of the box
-  std::vector<long> rows;        ///< 2-D/3-D Riemann: lattice rows of the first state across y (and z)
-  double nu_exponent = 0.5;      ///< graded: nu ∝ N^nu_exponent
-  double jitter = 0.0;           ///< random displacement, as a fraction of the local spacing
-  long seed = 1;                 ///< of the jitter (deterministic)
+  std::string placement;  ///< equal_nu | uniform | graded
+  std::string lattice =
+      "cubic";  ///< 2-D/3-D: cubic (square in 2-D) | hexagonal (2-D) | close_packed (3-D)
+  std::vector<long> waves;   ///< 2-D/3-D periodic profiles: wavelengths along each axis of the box
+  std::vector<long> rows;    ///< 2-D/3-D Riemann: lattice rows of the first state across y (and z)
+  double nu_exponent = 0.5;  ///< graded: nu ∝ N^nu_exponent
+  double jitter = 0.0;       ///< random displacement, as a fraction of the local spacing
+  long seed = 1;             ///< of the jitter (deterministic)
   // riemann
   double x0 = 0.5;
   SideState left;
   SideState right;
-  double smoothing = 0.0;        ///< Fermi width of the jump, in mean particle spacings (0: sharp)
-  std::string thermal = "pressure";  ///< u from P and the summed N ("pressure") or the profile N ("entropy")
+  double smoothing = 0.0;  ///< Fermi width of the jump, in mean particle spacings (0: sharp)
+  std::string thermal =
+      "pressure";  ///< u from P and the summed N ("pressure") or the profile N ("entropy")
   // sine | square: rest-frame ("rest") or computing-frame ("lab") density profile
   std::string density_frame = "rest";
   double mean = 1.0;
@@ -141,7 +145,8 @@ std::vector<std::pair<std::string, double>> metric_parameters(const MetricParams
 
 struct Scene {
   std::filesystem::path file;
-  std::string origin;  ///< what messages call the scene: its file, or the origin given to parse_scene
+  std::string
+      origin;        ///< what messages call the scene: its file, or the origin given to parse_scene
   std::string text;  ///< the resolved TOML (file + overrides)
 
   std::string name;

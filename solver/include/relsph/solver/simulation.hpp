@@ -58,7 +58,7 @@ struct RunCounters {
   long cold_floor = 0;  ///< recoveries that found the state at the cold limit (P set to 0)
   long resorts = 0;     ///< steps at which particles changed order along x
   long admissibility_limited = 0;  ///< steps whose size the admissibility limit set
-  long rejected = 0;    ///< steps redone with half the size (a stage left the admissible set)
+  long rejected = 0;  ///< steps redone with half the size (a stage left the admissible set)
 };
 
 template <int D>
@@ -85,8 +85,12 @@ class Simulation {
   /// `initial` holds the real particles with x, nu, a guess of h, v, gamma, P, frozen, id and
   /// (switch) K. Frozen particles also carry their exact N, and h consistent with it. In a curved
   /// metric v is the coordinate velocity dx^i/dt and N the computing-frame density N*.
-  Simulation(const Eos& eos, const SolverParams& params, ParticleSet<D> initial, Metric metric = Metric{})
-      : eos_(eos), params_(params), rk_(make_runge_kutta(params.integrator)), metric_(metric),
+  Simulation(const Eos& eos, const SolverParams& params, ParticleSet<D> initial,
+             Metric metric = Metric{})
+      : eos_(eos),
+        params_(params),
+        rk_(make_runge_kutta(params.integrator)),
+        metric_(metric),
         p_(std::move(initial)) {
     if constexpr (curved) factors_.metric = &metric_points_;
     p_.n_real = p_.x.size();
@@ -142,7 +146,8 @@ class Simulation {
           admissible = false;
           break;
         }
-        compute_derivatives<Physics>(p_, nb_, params_.dissipation, factors_, deriv_, params_.threads);
+        compute_derivatives<Physics>(p_, nb_, params_.dissipation, factors_, deriv_,
+                                     params_.threads);
         if (k == 0) {
           if constexpr (with_K) switch_.record_signal_speeds(deriv_.vsig_min, nr);
           const double dt_cfl = courant_dt(p_, deriv_, params_.cfl, params_.threads);
@@ -153,7 +158,8 @@ class Simulation {
             std::ostringstream msg;
             msg << "time step collapsed to dt = " << dt << " at t = " << t_ << " (step " << steps_
                 << "): Courant limit " << dt_cfl << ", admissibility limit " << dt_adm
-                << (dt_adm < dt_cfl ? " (the thermal energy of some particle is nearly spent)" : "");
+                << (dt_adm < dt_cfl ? " (the thermal energy of some particle is nearly spent)"
+                                    : "");
             throw NumericalError(msg.str());
           }
         }
@@ -177,7 +183,8 @@ class Simulation {
           const V s_euler = p_.S[i] + dt * deriv_.dS[i];
           const double e_euler = p_.eps[i] + dt * deriv_.deps[i];
           if constexpr (!curved) {
-            if (e_euler < std::sqrt(1.0 + s_euler.squaredNorm()) * (1.0 - kColdTolerance)) ++outside;
+            if (e_euler < std::sqrt(1.0 + s_euler.squaredNorm()) * (1.0 - kColdTolerance))
+              ++outside;
           }
           p_.x[i] = a * x0_[i] + b * (p_.x[i] + dt * p_.v[i]);
           p_.S[i] = a * s0_[i] + b * s_euler;
@@ -237,7 +244,8 @@ class Simulation {
   // ---------------------------------------------------------------------------------------------
   void initialise_from_primitives() {
     // Density of the initial positions; frozen particles keep the N they were given.
-    const std::vector<double> profile_density(p_.N.begin(), p_.N.begin() + static_cast<long>(p_.n_real));
+    const std::vector<double> profile_density(p_.N.begin(),
+                                              p_.N.begin() + static_cast<long>(p_.n_real));
     prepare_density();
     update_metric(t_);
     for (std::size_t i = 0; i < p_.n_real; ++i) {
@@ -250,8 +258,9 @@ class Simulation {
         const double theta = coordinate_lorentz_factor<D>(m, p_.v[i]);
         if (!std::isfinite(theta)) {
           std::ostringstream msg;
-          msg << "initial velocity " << p_.v[i].transpose() << " of particle " << p_.id[i] << " at x = "
-              << p_.x[i].transpose() << " is not timelike in the " << Metric::name << " metric";
+          msg << "initial velocity " << p_.v[i].transpose() << " of particle " << p_.id[i]
+              << " at x = " << p_.x[i].transpose() << " is not timelike in the " << Metric::name
+              << " metric";
           throw InputError(msg.str());
         }
         gamma = m.alpha * theta;
@@ -259,7 +268,8 @@ class Simulation {
         p_.gamma[i] = gamma;
       }
       const double n = p_.N[i] / density_factor;
-      const double n_thermal = params_.thermal_from_profile ? profile_density[i] / density_factor : n;
+      const double n_thermal =
+          params_.thermal_from_profile ? profile_density[i] / density_factor : n;
       const double u = eos_.internal_energy_from_pressure(n_thermal, p_.P[i]);
       p_.P[i] = eos_.pressure(n, u);
       const double y = eos_.enthalpy_excess(n, u);
@@ -278,8 +288,8 @@ class Simulation {
       }
       if (!std::isfinite(p_.eps[i]) || !(p_.P[i] >= 0.0)) {
         std::ostringstream msg;
-        msg << "unphysical initial state of particle " << p_.id[i] << " at x = "
-            << p_.x[i].transpose() << ": N = " << p_.N[i] << ", P = " << p_.P[i]
+        msg << "unphysical initial state of particle " << p_.id[i]
+            << " at x = " << p_.x[i].transpose() << ": N = " << p_.N[i] << ", P = " << p_.P[i]
             << ", gamma = " << gamma;
         throw InputError(msg.str());
       }
@@ -335,8 +345,9 @@ class Simulation {
   }
 
   Reach reach() const {
-    return ghost_reach(p_, params_.domain, [&](std::size_t i) { return Kernel::support * p_.h[i]; },
-                       params_.threads);
+    return ghost_reach(
+        p_, params_.domain, [&](std::size_t i) { return Kernel::support * p_.h[i]; },
+        params_.threads);
   }
 
   // Ghosts depend on h (their reach) and h on the ghosts (the density sums): the ghosts are made
@@ -357,12 +368,15 @@ class Simulation {
         // serve the density iteration and, trimmed, the force loops (prepare_stage).
         GhostBuilder<D>::copy_from_sources(p_, GhostCopy::Density);
         radius_.resize(p_.size());
-        for (std::size_t i = 0; i < p_.size(); ++i) radius_[i] = kCandidateSlack * Kernel::support * p_.h[i];
+        for (std::size_t i = 0; i < p_.size(); ++i)
+          radius_[i] = kCandidateSlack * Kernel::support * p_.h[i];
         nb_.build_symmetric(radius_, p_.n_real, params_.threads);
       }
-      if constexpr (Neighbours<D>::reuses_candidates) ranges_.assign(p_.size(), typename Neighbours<D>::Candidates{});
+      if constexpr (Neighbours<D>::reuses_candidates)
+        ranges_.assign(p_.size(), typename Neighbours<D>::Candidates{});
       const DensityStats stats = solve_density<Kernel, D, Physics::grad_h>(
-          p_, nb_, params_.eta, params_.threads, Neighbours<D>::reuses_candidates ? &ranges_ : nullptr);
+          p_, nb_, params_.eta, params_.threads,
+          Neighbours<D>::reuses_candidates ? &ranges_ : nullptr);
       counters_.density_iterations += stats.iterations;
       const Reach need = reach();
       check_support_fits_period();
@@ -396,9 +410,11 @@ class Simulation {
         const Axis& ax = params_.domain.axis[static_cast<std::size_t>(d)];
         if (ax.periodic() && Kernel::support * widest > 0.5 * ax.length()) {
           std::ostringstream msg;
-          msg << "the kernel support 2h = " << Kernel::support * widest << " of particle " << p_.id[at]
-              << " exceeds half the periodic extent of axis " << "xyz"[d] << " (length " << ax.length() << ")"
-              << " (t = " << t_ << "): the box needs more lattice rows across, or a higher resolution";
+          msg << "the kernel support 2h = " << Kernel::support * widest << " of particle "
+              << p_.id[at] << " exceeds half the periodic extent of axis "
+              << "xyz"[d] << " (length " << ax.length() << ")"
+              << " (t = " << t_
+              << "): the box needs more lattice rows across, or a higher resolution";
           if (steps_ == 0) throw InputError(msg.str());
           throw NumericalError(msg.str());
         }
@@ -456,16 +472,19 @@ class Simulation {
       const auto i = static_cast<std::size_t>(failed);
       std::ostringstream msg;
       msg.precision(17);
-      msg << "conservative-to-primitive recovery failed for particle " << p_.id[i] << " at x = "
-          << p_.x[i].transpose() << " (t = " << t_ << ", step " << steps_ << "): N = " << p_.N[i]
-          << ", S = " << p_.S[i].transpose() << ", eps = " << p_.eps[i];
+      msg << "conservative-to-primitive recovery failed for particle " << p_.id[i]
+          << " at x = " << p_.x[i].transpose() << " (t = " << t_ << ", step " << steps_
+          << "): N = " << p_.N[i] << ", S = " << p_.S[i].transpose() << ", eps = " << p_.eps[i];
       if constexpr (curved) {
         const LocalMetric<D>& m = metric_points_[i];
-        msg << "; the Eulerian energy (eps + beta.S)/alpha = " << eulerian_energy<D>(m, p_.S[i], p_.eps[i])
+        msg << "; the Eulerian energy (eps + beta.S)/alpha = "
+            << eulerian_energy<D>(m, p_.S[i], p_.eps[i])
             << " is below the cold limit sqrt(1 + gamma^ij S_i S_j) = "
-            << std::sqrt(1.0 + spatial_norm2_upper<D>(m, p_.S[i])) << " (" << Metric::name << " metric)";
+            << std::sqrt(1.0 + spatial_norm2_upper<D>(m, p_.S[i])) << " (" << Metric::name
+            << " metric)";
       } else {
-        msg << "; eps is below the cold limit sqrt(1 + S^2) = " << std::sqrt(1.0 + p_.S[i].squaredNorm());
+        msg << "; eps is below the cold limit sqrt(1 + S^2) = "
+            << std::sqrt(1.0 + p_.S[i].squaredNorm());
       }
       throw NumericalError(msg.str());
     }
@@ -530,7 +549,8 @@ class Simulation {
   }
   /// In the admissible set at the metric m: (eps + beta.S)/alpha >= sqrt(1 + gamma^ij S_i S_j).
   static bool admissible_at(const LocalMetric<D>& m, const V& S, double eps) {
-    return eulerian_energy<D>(m, S, eps) >= std::sqrt(1.0 + spatial_norm2_upper<D>(m, S)) * (1.0 - kColdTolerance);
+    return eulerian_energy<D>(m, S, eps) >=
+           std::sqrt(1.0 + spatial_norm2_upper<D>(m, S)) * (1.0 - kColdTolerance);
   }
 
   void check_finite() const {
@@ -551,15 +571,17 @@ class Simulation {
   RungeKutta rk_;
   [[no_unique_address]] Metric metric_;
   std::vector<LocalMetric<D>> metric_points_;  ///< curved metric: at every particle, this stage
-  std::vector<LocalMetric<D>> landed_metric_;  ///< curved metric: at the real particles after the last stage
-  std::vector<V> landed_x_;                    ///< where landed_metric_ was evaluated
+  std::vector<LocalMetric<D>>
+      landed_metric_;        ///< curved metric: at the real particles after the last stage
+  std::vector<V> landed_x_;  ///< where landed_metric_ was evaluated
   double landed_time_ = std::numeric_limits<double>::quiet_NaN();  ///< and when
   ParticleSet<D> p_;
   Neighbours<D> nb_;
   GhostBuilder<D> ghosts_;
   ForceFactors<D> factors_;
   Derivatives<D> deriv_;
-  [[no_unique_address]] std::conditional_t<with_K, DissipationSwitch<Physics>, std::monostate> switch_;
+  [[no_unique_address]] std::conditional_t<with_K, DissipationSwitch<Physics>, std::monostate>
+      switch_;
   std::vector<V> x0_;
   std::vector<V> s0_;
   std::vector<double> e0_;

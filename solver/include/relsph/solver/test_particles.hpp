@@ -27,14 +27,20 @@ class TestParticles {
   /// Particles at x with coordinate velocities v (dx/dt) at t = 0.
   TestParticles(const Metric& metric, const std::vector<V>& x, const std::vector<V>& v,
                 const std::string& integrator)
-      : metric_(metric), rk_(make_runge_kutta(integrator)), x_(x), S_(x.size()), eps_(x.size()), v_(v) {
+      : metric_(metric),
+        rk_(make_runge_kutta(integrator)),
+        x_(x),
+        S_(x.size()),
+        eps_(x.size()),
+        v_(v) {
     for (std::size_t i = 0; i < x_.size(); ++i) {
       const LocalMetric<D> m = point(0.0, x_[i]);
       const double theta = coordinate_lorentz_factor<D>(m, v_[i]);
       if (!std::isfinite(theta)) {
         std::ostringstream msg;
-        msg << "test particle " << i << ": velocity " << v_[i].transpose() << " at x = " << x_[i].transpose()
-            << " is not timelike in the " << Metric::name << " metric";
+        msg << "test particle " << i << ": velocity " << v_[i].transpose()
+            << " at x = " << x_[i].transpose() << " is not timelike in the " << Metric::name
+            << " metric";
         throw InputError(msg.str());
       }
       S_[i] = canonical_momentum<D>(m, v_[i], theta, 1.0);
@@ -94,8 +100,8 @@ class TestParticles {
       v_[i] = velocity(m, S_[i]);
       if (!x_[i].allFinite() || !S_[i].allFinite() || !v_[i].allFinite()) {
         std::ostringstream msg;
-        msg << "test particle " << i << " left the metric's domain at t = " << t_ << " (step " << steps_
-            << "): x = " << x_[i].transpose() << ", S = " << S_[i].transpose();
+        msg << "test particle " << i << " left the metric's domain at t = " << t_ << " (step "
+            << steps_ << "): x = " << x_[i].transpose() << ", S = " << S_[i].transpose();
         throw NumericalError(msg.str());
       }
     }

@@ -12,18 +12,18 @@ namespace relsph::verification {
 struct MergeSources;  // shard.hpp
 
 struct HarnessOptions {
-  std::string tier = "full";                ///< quick | full
-  std::vector<std::string> scenes;          ///< scene names; empty: every scene in scene_dir
-  std::filesystem::path scene_dir;          ///< where the scene files are
+  std::string tier = "full";        ///< quick | full
+  std::vector<std::string> scenes;  ///< scene names; empty: every scene in scene_dir
+  std::filesystem::path scene_dir;  ///< where the scene files are
   std::filesystem::path report_dir = "report";
-  std::filesystem::path baseline;           ///< regression baseline (verification/baseline.json)
-  std::filesystem::path python;             ///< interpreter for the report (Debian's python3)
-  std::filesystem::path report_script;      ///< reports/make_report.py
-  int jobs = 0;                             ///< 0: the number of cores
-  bool force = false;                       ///< ignore cached runs
-  bool bless = false;                       ///< write the baseline from this run
-  bool report = true;                       ///< run the report script
-  bool progress = true;                     ///< progress line on a terminal
+  std::filesystem::path baseline;       ///< regression baseline (verification/baseline.json)
+  std::filesystem::path python;         ///< interpreter for the report (Debian's python3)
+  std::filesystem::path report_script;  ///< reports/make_report.py
+  int jobs = 0;                         ///< 0: the number of cores
+  bool force = false;                   ///< ignore cached runs
+  bool bless = false;                   ///< write the baseline from this run
+  bool report = true;                   ///< run the report script
+  bool progress = true;                 ///< progress line on a terminal
   /// Time steps of these scenes from about 1e3-1e4 to 1e6 particles on one thread, after the
   /// ladders (cost against particle number; the resolutions follow each scene's dimension);
   /// empty: skipped.

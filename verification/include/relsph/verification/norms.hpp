@@ -6,6 +6,7 @@
 // its coordinate s along the scene's normal, with the velocity component along the normal, so
 // the 1-D references and every function below apply unchanged.
 #include <array>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -22,8 +23,8 @@ inline const std::vector<std::string>& all_fields() {
 }
 
 struct NormOptions {
-  bool exclude_frozen = true;    ///< frozen boundary particles are declared, not measured
-  double region_min = -1e300;    ///< measure only particles inside [region_min, region_max]
+  bool exclude_frozen = true;  ///< frozen boundary particles are declared, not measured
+  double region_min = -1e300;  ///< measure only particles inside [region_min, region_max]
   double region_max = 1e300;
   /// "auto": the reference is averaged over a particle's volume where a discontinuity of the
   /// reference lies inside it, else sampled at the particle; "point" or "cell" everywhere.
@@ -36,7 +37,8 @@ struct NormOptions {
 /// normal), v and S = their components along the normal; `dimension` becomes 1. Also returns the
 /// distance of each particle from the line through the box corner along the normal (the
 /// transverse position) in `transverse` when given. A 1-D table is returned as it is.
-solver::ParticleTable planar_view(const solver::ParticleTable& state, const solver::ProfileLine& line,
+solver::ParticleTable planar_view(const solver::ParticleTable& state,
+                                  const solver::ProfileLine& line,
                                   std::vector<double>* transverse = nullptr);
 
 struct ErrorNorms {
@@ -62,21 +64,24 @@ ErrorNorms l1_errors(const solver::ParticleTable& state, const Weights& weights,
 
 /// Test particles: l1["x"] the mean position error |x - x_exact| and l1["r"] the mean radius
 /// error at `time` (trajectory_reference.cpp).
-ErrorNorms trajectory_errors(const solver::ParticleTable& state, double time, const TrajectoryReference& reference);
+ErrorNorms trajectory_errors(const solver::ParticleTable& state, double time,
+                             const TrajectoryReference& reference);
 
 /// The same against a point reference (2-D/3-D), with point values: N, n, P, and v as the
 /// norm of the vector difference |v_a - v_ref(x_a)|. The region [region_min, region_max] applies
 /// to the distance |x_a| from the origin.
-ErrorNorms l1_errors_at_points(const solver::ParticleTable& state, double time, const PointReference& reference,
-                               const NormOptions& options);
+ErrorNorms l1_errors_at_points(const solver::ParticleTable& state, double time,
+                               const PointReference& reference, const NormOptions& options);
 /// Mean of |q/q_ref - 1| over the unfrozen particles with |x| in [r_min, r_max] (absolute, so
 /// that an overshoot and an undershoot do not cancel).
-double plateau_deviation_at_points(const solver::ParticleTable& state, double time, const PointReference& reference,
-                                   const std::string& field, double r_min, double r_max);
+double plateau_deviation_at_points(const solver::ParticleTable& state, double time,
+                                   const PointReference& reference, const std::string& field,
+                                   double r_min, double r_max);
 
 /// Mean of q/q_ref - 1 over the unfrozen particles inside [x_min, x_max] (point values).
-double plateau_deviation(const solver::ParticleTable& state, double time, const Reference& reference,
-                         const std::string& field, double x_min, double x_max);
+double plateau_deviation(const solver::ParticleTable& state, double time,
+                         const Reference& reference, const std::string& field, double x_min,
+                         double x_max);
 
 /// Where `field` first crosses the level halfway between the reference's values at the window
 /// ends, scanning [x_min, x_max] from left to right (linear interpolation between neighbours).
@@ -91,17 +96,24 @@ struct FrontPosition {
 };
 /// Throws (solver::InputError) unless the reference has a jump across [x_min, x_max] at `time`
 /// and crosses the halfway level exactly once there: a window that can serve a front check.
-void check_front_window(const Reference& reference, double time, const std::string& field, double x_min,
-                        double x_max);
-FrontPosition front_position(const solver::ParticleTable& state, double time, const Reference& reference,
-                             const std::string& field, double x_min, double x_max);
+void check_front_window(const Reference& reference, double time, const std::string& field,
+                        double x_min, double x_max);
+FrontPosition front_position(const solver::ParticleTable& state, double time,
+                             const Reference& reference, const std::string& field, double x_min,
+                             double x_max);
 
 /// The wall time at which the ladder reaches L1 = target, by log-log interpolation between the
 /// two runs that bracket it (extrapolated from the nearest two when none do).
+/// The wall time (and resolution) at which a ladder reaches a target error, log-log between the
+/// two runs that bracket it. Beyond the ladder it extrapolates along the end pair by at most one
+/// doubling of the resolution; further out, or when the end pair's errors do not fall, it is
+/// not reached (wall_seconds and particles NaN, `note` says why).
 struct TimeToError {
-  double wall_seconds = 0.0;
-  double particles = 0.0;
+  double wall_seconds = std::numeric_limits<double>::quiet_NaN();
+  double particles = std::numeric_limits<double>::quiet_NaN();
   bool extrapolated = false;
+  bool reached = false;
+  std::string note;
 };
 TimeToError time_to_error(const std::vector<double>& resolution, const std::vector<double>& wall,
                           const std::vector<double>& error, double target);

@@ -23,7 +23,10 @@ class Reference {
   /// The average over [x_l, x_r] at time t.
   virtual SampledState average(double x_l, double x_r, double t) const = 0;
   /// Positions of discontinuities at time t (where a particle's volume needs averaging).
-  virtual std::vector<double> discontinuities(double t) const { (void)t; return {}; }
+  virtual std::vector<double> discontinuities(double t) const {
+    (void)t;
+    return {};
+  }
 };
 
 /// The exact reference named by the scene's [verify] reference (riemann, advection, wall_shock,

@@ -20,7 +20,8 @@ struct PlateauCheck {
   double region_min = 0.0;
   double region_max = 0.0;
   double max_relative = 0.0;
-  long at_particles = 0;  ///< checked only at this resolution (where the bound was measured); 0: all
+  long at_particles =
+      0;  ///< checked only at this resolution (where the bound was measured); 0: all
 };
 
 /// The position of a front (a shock, a contact, a rarefaction's edge) must lie within
@@ -36,17 +37,17 @@ struct FrontCheck {
 };
 
 struct VerifySpec {
-  std::string reference;                 ///< riemann | advection | wall_shock | simple_wave | self
-  std::vector<std::string> fields;       ///< fields gated and reported first
+  std::string reference;            ///< riemann | advection | wall_shock | simple_wave | self
+  std::vector<std::string> fields;  ///< fields gated and reported first
   std::string average = "auto";
   double region_min = -1e300;
   double region_max = 1e300;
-  std::vector<long> quick;               ///< ladder of the quick tier (CI)
-  std::vector<long> full;                ///< ladder of the full tier (>= 4 resolutions)
+  std::vector<long> quick;  ///< ladder of the quick tier (CI)
+  std::vector<long> full;   ///< ladder of the full tier (>= 4 resolutions)
   std::vector<L1Bound> max_l1;
   std::map<std::string, double> min_order;
   std::map<std::string, double> time_to_error;  ///< field -> target L1 whose wall time is reported
-  std::map<std::string, double> max_drift;  ///< baryons | momentum | energy
+  std::map<std::string, double> max_drift;      ///< baryons | momentum | energy
   std::vector<PlateauCheck> plateaus;
   std::vector<FrontCheck> fronts;
   /// Run counters (summary.json "counters") with an upper bound, e.g. cold_floor = 0.
@@ -54,8 +55,8 @@ struct VerifySpec {
   /// Non-empty: the scene lies beyond a stability limit and passes only when the gates whose
   /// names start with this text fail (e.g. "rejected_steps") while all others pass.
   std::string expect_failure;
-  double regression_tolerance = 0.05;    ///< relative growth of L1 that fails the regression check
-  bool bit_stable = false;               ///< norms must equal the baseline exactly
+  double regression_tolerance = 0.05;  ///< relative growth of L1 that fails the regression check
+  bool bit_stable = false;             ///< norms must equal the baseline exactly
   std::string notes;
 
   const std::vector<long>& ladder(const std::string& tier) const {
