@@ -60,8 +60,7 @@ std::shared_ptr<const ex::Eos> make_eos(double gamma, const std::string& eos) {
   return std::shared_ptr<const ex::Eos>(ex::make_eos(eos, gamma));
 }
 
-/// Output columns with the shape of the input coordinates.
-// f applied to every element of x: a float for a scalar x, else an array of x's shape.
+/// f applied to every element of x: a float for a scalar x, else an array of x's shape.
 template <class F>
 py::object elementwise(const Array& x, F&& f) {
   if (x.ndim() == 0) return py::float_(f(x.data()[0]));
@@ -71,6 +70,7 @@ py::object elementwise(const Array& x, F&& f) {
   return out;
 }
 
+/// Output columns with the shape of the input coordinates.
 class Columns {
  public:
   Columns(std::vector<std::string> names, const py::array& like)

@@ -9,7 +9,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from mpl_toolkits.axes_grid1.inset_locator import inset_axes, mark_inset
 
-from make_report import FIELDS, LABELS, fmt, gate_verdict, load_csv
+from make_report import FIELDS, LABELS, fmt, gate_verdict, load_csv, tte_text
 
 
 def unit(ext):
@@ -168,8 +168,8 @@ def write_markdown(metrics, ext, figures, root):
     lines += ["| " + " | ".join(r) + " |" for r in orows]
     tte = ext.get("time_to_error", {})
     if tte:
-        lines += [""] + [f"- time to L1({f}) = {t['target']:.3g}: {t['wall_seconds']:.3g} s"
-                         + (" (extrapolated)" if t["extrapolated"] else "") for f, t in tte.items()]
+        lines += [""] + [f"- time to L1({f}): {tte_text(t)}" + (f" ({t['note']})" if t.get("note") else "")
+                         for f, t in tte.items()]
     if ext.get("relsph"):
         lines += ["", f"relsph's ladder: `{ext['relsph']['report']}`."]
     if ext["gates"]:

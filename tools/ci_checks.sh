@@ -24,4 +24,4 @@ cmake --build --preset asan -j "$(nproc)" --target relsph relsph_exact_tests rel
 # the allocation counter (it replaces operator new, as the sanitizer does). The fuzz and report
 # tests run the sanitized relsph binary.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build/asan -L unit -E '^(install|python|compile_fail|external)' --output-on-failure -j 2
+  ctest --test-dir build/asan -L unit -E '^(install|python|compile_fail|external)|^Allocation' --output-on-failure -j 2

@@ -142,6 +142,22 @@ def main(argv):
         text = (allfail / page).read_text()
         check(text.count(ERROR) >= 2 * len(scene["runs"]), f"all runs failed: {page} names every failed run")
 
+    # 4. relsph score's report (score_report.py) when the scored ladder does not reach its target:
+    # two Athena++ files of the mild tube end at 800 cells, L1(n) = 1e-2 needs about 1600.
+    if external:
+        athena = Path(external).parent
+        scene_file = athena.parents[1] / "scenes" / f"{SCENE}.toml"
+        scored = work / "scored"
+        p = subprocess.run([relsph, "score", str(scene_file), "--input", str(athena / f"{SCENE}_400.csv"),
+                            "--input", str(athena / f"{SCENE}_800.csv"), "--columns", "x=x1v,rho=rho,p=press,vx=vx,W=W",
+                            "--x-shift", "0.5", "--kind", "grid", "--label", "Athena++", "--wall-seconds", "0.05,0.17",
+                            "--report", str(scored)], capture_output=True, text=True)
+        print(p.stdout.strip(), p.stderr.strip())
+        check(p.returncode == 0, f"score with a time to error not reached: exit 0 (got {p.returncode})")
+        tte = json.loads((scored / "metrics.json").read_text())["external"]["time_to_error"]["n"]
+        check(tte["wall_seconds"] is None and tte["reached"] is False, "score: the time to error is not reached")
+        check("not reached" in (scored / "report.md").read_text(), "score: report.md says not reached")
+
 
 if __name__ == "__main__":
     main(sys.argv[1:])

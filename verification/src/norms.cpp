@@ -312,7 +312,10 @@ TimeToError time_to_error(const std::vector<double>& resolution, const std::vect
     out.note = "the errors do not fall along the ladder's end pair";
     return out;
   }
-  const double f = std::log(target / error[i]) / std::log(error[i + 1] / error[i]);
+  // (Equal errors can only bracket a target equal to both: the first run reaches it.)
+  const double f = error[i + 1] == error[i]
+                       ? 0.0
+                       : std::log(target / error[i]) / std::log(error[i + 1] / error[i]);
   const double particles =
       std::exp(std::log(resolution[i]) + f * std::log(resolution[i + 1] / resolution[i]));
   // At most one doubling beyond either end of the ladder (a broken build must not print 1e87).
