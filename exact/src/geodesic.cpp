@@ -43,7 +43,9 @@ class Driver {
                                                    epsrel, 1.0, 0.0, scale),
                 &gsl_odeiv2_driver_free) {
     if (!driver_) throw Error("geodesic: could not allocate the GSL ODE driver");
-    gsl_odeiv2_driver_set_nmax(driver_.get(), 0);  // no step limit; the time span bounds it
+    // A bound on the work of one request (about a second): a time span far beyond any orbit
+    // of interest fails with GSL's "exceeded max number of iterations" instead of running on.
+    gsl_odeiv2_driver_set_nmax(driver_.get(), 1'000'000);
   }
   void apply(double* t, double t1, double* y) {
     const int status = gsl_odeiv2_driver_apply(driver_.get(), t, t1, y);

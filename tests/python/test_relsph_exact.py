@@ -492,3 +492,9 @@ def test_geodesic_phantom_orbit_constants_and_bad_input():
         rx.Geodesic(1.0, 0.0, (10.0, 0.0, 0.0), (0.0, 1.0, 0.0))  # not timelike
     with pytest.raises(ValueError):
         rx.Geodesic(1.0, 1.5, (10.0, 0.0, 0.0), (0.0, 0.1, 0.0))  # |a| > M
+
+
+def test_geodesic_refuses_an_unbounded_time_span():
+    g = rx.Geodesic(1.0, 0.0, (10.0, 0.0, 0.0), (0.0, math.sqrt(1.0 / 10.0**3) * 10.0, 0.0))
+    with pytest.raises(ValueError, match="max number of iterations"):
+        g.at(1e15)
