@@ -22,6 +22,7 @@
 #include "relsph/exact/advection.hpp"
 #include "relsph/exact/eos.hpp"
 #include "relsph/exact/error.hpp"
+#include "relsph/exact/gauge_wave.hpp"
 #include "relsph/exact/geodesic.hpp"
 #include "relsph/exact/kerr_schild.hpp"
 #include "relsph/exact/michel.hpp"
@@ -746,4 +747,33 @@ PYBIND11_MODULE(relsph_exact, m) {
           },
           "t"_a,
           "the particle at coordinate time(s) t: position, velocity, Boyer-Lindquist r, E and L");
+
+  py::class_<ex::GaugeWaveSolution>(
+      m, "GaugeWaveSine",
+      "The flat sine advection n = n_mean + n_amplitude sin 2 pi (X - V T), uniform P, "
+      "mapped into gauge-wave coordinates, H = 1 - A sin 2 pi (x - t)/d "
+      "(multid_gr_tests.md B4)")
+      .def(py::init([](double amplitude, double wavelength, double n_mean, double n_amplitude,
+                       double P, double V, double gamma) {
+             return ex::GaugeWaveSolution::sine(ex::GaugeWave(amplitude, wavelength), n_mean,
+                                                n_amplitude, P, V, gamma);
+           }),
+           "amplitude"_a = 0.1, "wavelength"_a = 1.0, "n_mean"_a = 1.0, "n_amplitude"_a = 0.5,
+           "P"_a = 1.0, "V"_a = 0.5, "gamma"_a = 5.0 / 3.0)
+      .def(
+          "at",
+          [](const ex::GaugeWaveSolution& g, double t, const Array& x) {
+            Columns c({"n", "P", "h", "H", "ut", "ux", "vx", "N_star", "T", "X"}, x);
+            for (std::size_t i = 0; i < c.size(); ++i) {
+              const ex::GaugeWaveState q = g.at(t, x.data()[i]);
+              const double values[] = {q.n,  q.P,    q.h,        q.H, q.ut,
+                                       q.ux, q.vx(), q.N_star(), q.T, q.X};
+              for (std::size_t k = 0; k < 10; ++k) c.set(k, i, values[k]);
+            }
+            return c.dict();
+          },
+          "t"_a, "x"_a,
+          "the state at gauge-wave time t and position(s) x: rest density n, P, h, H = sqrt(-g), "
+          "u^t, u^x, "
+          "dx/dt, N* = H u^t n and the Minkowski event (T, X) it came from");
 }

@@ -498,3 +498,24 @@ def test_geodesic_refuses_an_unbounded_time_span():
     g = rx.Geodesic(1.0, 0.0, (10.0, 0.0, 0.0), (0.0, math.sqrt(1.0 / 10.0**3) * 10.0, 0.0))
     with pytest.raises(ValueError, match="max number of iterations"):
         g.at(1e15)
+
+
+# multid_gr_tests.md §B4 "Values at t = 0.3" (A = 0.1, d = 1, Gamma = 5/3): x, v^x, Theta = u^t, N*, n.
+GAUGE_WAVE_TABLE = [
+    (0.0, 0.533290064410, 1.129630229643, 0.703434959491, 0.568632426718),
+    (0.25, 0.511325650894, 1.146047383331, 1.526928587925, 1.292405795329),
+    (0.5, 0.461596056592, 1.185040695586, 1.521848581650, 1.419189219017),
+    (0.75, 0.488136920728, 1.163905540843, 0.866514934674, 0.768228623709),
+]
+
+
+def test_gauge_wave_sine_reproduces_the_document_table():
+    x = np.array([row[0] for row in GAUGE_WAVE_TABLE])
+    s = rx.GaugeWaveSine().at(0.3, x)
+    for k, name in enumerate(["vx", "ut", "N_star", "n"], start=1):
+        np.testing.assert_allclose(s[name], [row[k] for row in GAUGE_WAVE_TABLE], rtol=0, atol=5e-13)
+    # The flat solution at the Minkowski event: n(X, T) of the sine, P uniform.
+    np.testing.assert_allclose(s["n"], 1.0 + 0.5 * np.sin(2.0 * np.pi * (s["X"] - 0.5 * s["T"])), atol=1e-13)
+    np.testing.assert_allclose(s["P"], 1.0, atol=1e-15)
+    with pytest.raises(ValueError):
+        rx.GaugeWaveSine(amplitude=1.5)
