@@ -15,7 +15,7 @@ set(RELSPH_PYTHON_INSTALL_DIR
     CACHE STRING "Where cmake --install puts the relsph_exact module (relative: under the prefix)")
 
 # NO_EXTRAS: built with the project's flags only (no pybind11 link-time optimisation or strip step).
-pybind11_add_module(relsph_exact_python MODULE NO_EXTRAS relsph_exact.cpp)
+pybind11_add_module(relsph_exact_python MODULE NO_EXTRAS relsph_exact.cpp bind_gr.cpp)
 target_link_libraries(relsph_exact_python PRIVATE relsph::exact relsph_warnings)
 target_compile_definitions(relsph_exact_python PRIVATE RELSPH_VERSION="${PROJECT_VERSION}")
 set_target_properties(relsph_exact_python PROPERTIES

@@ -12,22 +12,20 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "columns.hpp"
 #include "relsph/exact/advection.hpp"
 #include "relsph/exact/eos.hpp"
 #include "relsph/exact/error.hpp"
-#include "relsph/exact/gauge_wave.hpp"
-#include "relsph/exact/geodesic.hpp"
-#include "relsph/exact/kerr_schild.hpp"
-#include "relsph/exact/michel.hpp"
 #include "relsph/exact/noh.hpp"
-#include "relsph/exact/radial_infall.hpp"
 #include "relsph/exact/simple_wave.hpp"
 #include "relsph/exact/sr_riemann.hpp"
 #include "relsph/exact/state.hpp"
@@ -40,7 +38,9 @@ using namespace pybind11::literals;
 
 namespace {
 
-using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using relsph_python::Array;
+using relsph_python::Columns;
+using relsph_python::elementwise;
 
 // ---- conversions -------------------------------------------------------------------------------
 
@@ -60,48 +60,6 @@ py::tuple state_tuple(const ex::FlowState& f) { return py::make_tuple(f.rho, f.p
 std::shared_ptr<const ex::Eos> make_eos(double gamma, const std::string& eos) {
   return std::shared_ptr<const ex::Eos>(ex::make_eos(eos, gamma));
 }
-
-/// f applied to every element of x: a float for a scalar x, else an array of x's shape.
-template <class F>
-py::object elementwise(const Array& x, F&& f) {
-  if (x.ndim() == 0) return py::float_(f(x.data()[0]));
-  std::vector<py::ssize_t> shape(x.shape(), x.shape() + x.ndim());
-  py::array_t<double> out(shape);
-  for (py::ssize_t i = 0; i < x.size(); ++i) out.mutable_data()[i] = f(x.data()[i]);
-  return out;
-}
-
-/// Output columns with the shape of the input coordinates.
-class Columns {
- public:
-  Columns(std::vector<std::string> names, const py::array& like)
-      : names_(std::move(names)), scalar_(like.ndim() == 0) {
-    std::vector<py::ssize_t> shape(like.shape(), like.shape() + like.ndim());
-    for (std::size_t k = 0; k < names_.size(); ++k) columns_.emplace_back(shape);
-    size_ = static_cast<std::size_t>(like.size());
-  }
-  std::size_t size() const { return size_; }
-  void set(std::size_t column, std::size_t i, double value) {
-    columns_[column].mutable_data()[i] = value;
-  }
-  py::dict dict() const {
-    py::dict d;
-    for (std::size_t k = 0; k < names_.size(); ++k) {
-      if (scalar_) {
-        d[py::str(names_[k])] = py::float_(columns_[k].data()[0]);
-      } else {
-        d[py::str(names_[k])] = columns_[k];
-      }
-    }
-    return d;
-  }
-
- private:
-  std::vector<std::string> names_;
-  bool scalar_;
-  std::size_t size_ = 0;
-  std::vector<py::array_t<double>> columns_;
-};
 
 void set_sample(Columns& c, std::size_t i, const ex::SampledState& s) {
   c.set(0, i, s.rho);
@@ -570,8 +528,7 @@ PYBIND11_MODULE(relsph_exact, m) {
             Columns c({"n", "P", "h", "vx", "vy", "W", "N"}, xs);
             for (std::size_t i = 0; i < c.size(); ++i) {
               const ex::VortexState s = v.at(xs.data()[i], ys.data()[i], t);
-              const double values[] = {s.n, s.P, s.h, s.vx, s.vy, s.W, s.N()};
-              for (std::size_t k = 0; k < 7; ++k) c.set(k, i, values[k]);
+              c.set_row(i, {s.n, s.P, s.h, s.vx, s.vy, s.W, s.N()});
             }
             return c.dict();
           },
@@ -629,151 +586,5 @@ PYBIND11_MODULE(relsph_exact, m) {
           },
           "r"_a, "t"_a, "rho, p, vx (radial velocity), vt, W, N at distance r and time t");
 
-  // ---- general relativity (G = c = 1, lengths and times in units of the mass) ------------------
-  py::class_<ex::MichelAccretion>(
-      m, "MichelAccretion",
-      "Michel's transonic accretion onto a Schwarzschild hole "
-      "(multid_gr_tests.md B2): polytrope P = K n^gamma, sonic radius r_c")
-      .def(py::init<double, double, double, double>(), "gamma"_a, "sonic_radius"_a = 8.0,
-           "K"_a = 1.0, "mass"_a = 1.0)
-      .def_property_readonly("critical_temperature", &ex::MichelAccretion::critical_temperature)
-      .def_property_readonly("critical_density", &ex::MichelAccretion::critical_density)
-      .def_property_readonly("critical_four_velocity", &ex::MichelAccretion::critical_four_velocity)
-      .def_property_readonly("critical_sound_speed_squared",
-                             &ex::MichelAccretion::critical_sound_speed_squared)
-      .def_property_readonly("bernoulli_constant", &ex::MichelAccretion::bernoulli_constant)
-      .def_property_readonly("mass_flux_constant", &ex::MichelAccretion::mass_flux_constant)
-      .def_property_readonly(
-          "accretion_rate", &ex::MichelAccretion::accretion_rate,
-          "Mdot = -4 pi r^2 n u^r, the rest mass crossing any sphere per unit time")
-      .def(
-          "at",
-          [](const ex::MichelAccretion& a, const Array& r) {
-            Columns c(
-                {"n", "P", "T", "h", "ur", "u_t", "ut", "ut_ks", "cs2", "v2", "drdt", "drdt_ks"},
-                r);
-            for (std::size_t i = 0; i < c.size(); ++i) {
-              const ex::MichelState q = a.at(r.data()[i]);
-              const double values[] = {q.n,
-                                       q.P,
-                                       q.T,
-                                       q.h,
-                                       q.ur,
-                                       q.u_t,
-                                       q.ut,
-                                       q.ut_ks,
-                                       q.cs2,
-                                       q.v2,
-                                       q.schwarzschild_velocity(),
-                                       q.kerr_schild_velocity()};
-              for (std::size_t k = 0; k < 12; ++k) c.set(k, i, values[k]);
-            }
-            return c.dict();
-          },
-          "r"_a,
-          "the transonic branch at radius r: rest density n, P, T = P/n, h, u^r, u_t, the "
-          "Schwarzschild and Kerr-Schild u^t, c_s^2, the squared speed v2 and dr/dt in both times")
-      .def("bernoulli_residual", &ex::MichelAccretion::bernoulli_residual, "r"_a, "T"_a);
-
-  py::class_<ex::RadialInfall>(
-      m, "RadialInfall",
-      "A cold particle falling from rest at r0 > 2M into a Schwarzschild "
-      "hole (multid_gr_tests.md B1): proper, Schwarzschild and Kerr-Schild time")
-      .def(py::init<double, double>(), "r0"_a, "mass"_a = 1.0)
-      .def_property_readonly("energy", &ex::RadialInfall::energy)
-      .def(
-          "proper_time",
-          [](const ex::RadialInfall& f, const Array& r) {
-            return elementwise(r, [&](double q) { return f.proper_time(q); });
-          },
-          "r"_a)
-      .def(
-          "schwarzschild_time",
-          [](const ex::RadialInfall& f, const Array& r) {
-            return elementwise(r, [&](double q) { return f.schwarzschild_time(q); });
-          },
-          "r"_a)
-      .def(
-          "kerr_schild_time",
-          [](const ex::RadialInfall& f, const Array& r) {
-            return elementwise(r, [&](double q) { return f.kerr_schild_time(q); });
-          },
-          "r"_a)
-      .def(
-          "kerr_schild_velocity",
-          [](const ex::RadialInfall& f, const Array& r) {
-            return elementwise(r, [&](double q) { return f.kerr_schild_velocity(q); });
-          },
-          "r"_a)
-      .def(
-          "radius_at_kerr_schild_time",
-          [](const ex::RadialInfall& f, const Array& t) {
-            return elementwise(t, [&](double q) { return f.radius_at_kerr_schild_time(q); });
-          },
-          "t"_a)
-      .def(
-          "radius_at_schwarzschild_time",
-          [](const ex::RadialInfall& f, const Array& t) {
-            return elementwise(t, [&](double q) { return f.radius_at_schwarzschild_time(q); });
-          },
-          "t"_a);
-
-  py::class_<ex::Geodesic>(m, "Geodesic",
-                           "A timelike geodesic of the Kerr metric in Kerr-Schild Cartesian "
-                           "coordinates, integrated by GSL (rk8pd) to a relative tolerance epsrel")
-      .def(py::init([](double mass, double spin, std::array<double, 3> x0, std::array<double, 3> v0,
-                       double t0, double epsrel) {
-             return ex::Geodesic(ex::KerrSchild(mass, spin), {x0[0], x0[1], x0[2]},
-                                 {v0[0], v0[1], v0[2]}, t0, epsrel);
-           }),
-           "mass"_a, "spin"_a, "x0"_a, "v0"_a, "t0"_a = 0.0, "epsrel"_a = 1e-13,
-           "x0: the position, v0: the coordinate velocity dx/dt at time t0")
-      .def_property_readonly("energy", &ex::Geodesic::energy, "E = -u_t")
-      .def_property_readonly("angular_momentum", &ex::Geodesic::angular_momentum, "L = u_phi")
-      .def(
-          "at",
-          [](const ex::Geodesic& g, const Array& t) {
-            Columns c({"x", "y", "z", "vx", "vy", "vz", "r", "energy", "angular_momentum"}, t);
-            std::vector<double> times(t.data(), t.data() + t.size());
-            const std::vector<ex::GeodesicPoint> points = g.trajectory(times);
-            for (std::size_t i = 0; i < c.size(); ++i) {
-              const ex::GeodesicPoint& q = points[i];
-              const double values[] = {q.x[0], q.x[1],     q.x[2],
-                                       q.v[0], q.v[1],     q.v[2],
-                                       q.r,    q.energy(), q.angular_momentum()};
-              for (std::size_t k = 0; k < 9; ++k) c.set(k, i, values[k]);
-            }
-            return c.dict();
-          },
-          "t"_a,
-          "the particle at coordinate time(s) t: position, velocity, Boyer-Lindquist r, E and L");
-
-  py::class_<ex::GaugeWaveSolution>(
-      m, "GaugeWaveSine",
-      "The flat sine advection n = n_mean + n_amplitude sin 2 pi (X - V T), uniform P, "
-      "mapped into gauge-wave coordinates, H = 1 - A sin 2 pi (x - t)/d "
-      "(multid_gr_tests.md B4)")
-      .def(py::init([](double amplitude, double wavelength, double n_mean, double n_amplitude,
-                       double P, double V, double gamma) {
-             return ex::GaugeWaveSolution::sine(ex::GaugeWave(amplitude, wavelength), n_mean,
-                                                n_amplitude, P, V, gamma);
-           }),
-           "amplitude"_a = 0.1, "wavelength"_a = 1.0, "n_mean"_a = 1.0, "n_amplitude"_a = 0.5,
-           "P"_a = 1.0, "V"_a = 0.5, "gamma"_a = 5.0 / 3.0)
-      .def(
-          "at",
-          [](const ex::GaugeWaveSolution& g, double t, const Array& x) {
-            Columns c({"n", "P", "h", "H", "ut", "ux", "vx", "N_star", "T", "X"}, x);
-            for (std::size_t i = 0; i < c.size(); ++i) {
-              const ex::GaugeWaveState q = g.at(t, x.data()[i]);
-              const double values[] = {q.n,  q.P,    q.h,        q.H, q.ut,
-                                       q.ux, q.vx(), q.N_star(), q.T, q.X};
-              for (std::size_t k = 0; k < 10; ++k) c.set(k, i, values[k]);
-            }
-            return c.dict();
-          },
-          "t"_a, "x"_a,
-          "the state at gauge-wave time t and position(s) x: rest density n, P, h, H = sqrt(-g), "
-          "u^t, u^x, "
-          "dx/dt, N* = H u^t n and the Minkowski event (T, X) it came from");
+  relsph_python::bind_general_relativity(m);
 }

@@ -652,19 +652,9 @@ int run_harness(const HarnessOptions& opt) {
     sj["order"] = order;
     sj["pairwise_order"] = pairwise;
     // Wall time to reach the scene's target errors (one core per run).
-    json tte = json::object();
-    if (resolutions.size() >= 2 && !any_failed) {
-      for (const auto& [f, target] : spec.time_to_error) {
-        const TimeToError t = time_to_error(resolutions, walls, errors[f], target);
-        tte[f] = {{"target", target},
-                  {"wall_seconds", t.reached ? json(t.wall_seconds) : json(nullptr)},
-                  {"particles", t.reached ? json(t.particles) : json(nullptr)},
-                  {"extrapolated", t.extrapolated},
-                  {"reached", t.reached}};
-        if (!t.reached) tte[f]["note"] = t.note;
-      }
-    }
-    sj["time_to_error"] = tte;
+    sj["time_to_error"] = resolutions.size() >= 2 && !any_failed
+                              ? times_to_error_json(spec.time_to_error, resolutions, walls, errors)
+                              : json::object();
 
     // Verification gates: L1 bounds at named resolutions, minimum orders.
     for (const L1Bound& b : spec.max_l1) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
 
@@ -328,6 +329,26 @@ TimeToError time_to_error(const std::vector<double>& resolution, const std::vect
   out.reached = true;
   out.particles = particles;
   out.wall_seconds = std::exp(std::log(wall[i]) + f * std::log(wall[i + 1] / wall[i]));
+  return out;
+}
+
+nlohmann::json times_to_error_json(const std::map<std::string, double>& targets,
+                                   const std::vector<double>& resolution,
+                                   const std::vector<double>& wall,
+                                   const std::map<std::string, std::vector<double>>& errors) {
+  using nlohmann::json;
+  json out = json::object();
+  for (const auto& [field, target] : targets) {
+    const auto e = errors.find(field);
+    const TimeToError t = time_to_error(
+        resolution, wall, e == errors.end() ? std::vector<double>{} : e->second, target);
+    out[field] = {{"target", target},
+                  {"wall_seconds", t.reached ? json(t.wall_seconds) : json(nullptr)},
+                  {"particles", t.reached ? json(t.particles) : json(nullptr)},
+                  {"extrapolated", t.extrapolated},
+                  {"reached", t.reached}};
+    if (!t.reached) out[field]["note"] = t.note;
+  }
   return out;
 }
 

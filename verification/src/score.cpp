@@ -593,18 +593,9 @@ int run_score(const ScoreOptions& o) {
       pairwise[f] = pairwise_orders(resolutions, e);
     }
   }
-  json tte = json::object();
-  if (resolutions.size() >= 2 && !o.wall_seconds.empty()) {
-    for (const auto& [f, target] : spec.time_to_error) {
-      const TimeToError t = time_to_error(resolutions, walls, errors[f], target);
-      tte[f] = {{"target", target},
-                {"wall_seconds", t.reached ? json(t.wall_seconds) : json(nullptr)},
-                {"particles", t.reached ? json(t.particles) : json(nullptr)},
-                {"extrapolated", t.extrapolated},
-                {"reached", t.reached}};
-      if (!t.reached) tte[f]["note"] = t.note;
-    }
-  }
+  const json tte = resolutions.size() >= 2 && !o.wall_seconds.empty()
+                       ? times_to_error_json(spec.time_to_error, resolutions, walls, errors)
+                       : json::object();
   json not_applicable = json::array();
   if (o.gates) {
     for (const L1Bound& b : spec.max_l1) {

@@ -8,6 +8,7 @@
 #include <array>
 #include <limits>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -117,6 +118,12 @@ struct TimeToError {
 };
 TimeToError time_to_error(const std::vector<double>& resolution, const std::vector<double>& wall,
                           const std::vector<double>& error, double target);
+/// The metrics.json entry of each field's target (field -> {target, wall_seconds, particles,
+/// extrapolated, reached[, note]}; null times when not reached), shared by verify and score.
+nlohmann::json times_to_error_json(const std::map<std::string, double>& targets,
+                                   const std::vector<double>& resolution,
+                                   const std::vector<double>& wall,
+                                   const std::map<std::string, std::vector<double>>& errors);
 
 /// Least-squares slope p of log L1 = c - p log(resolution) (so p > 0 means convergence).
 double fitted_order(const std::vector<double>& resolution, const std::vector<double>& error);
