@@ -1,5 +1,6 @@
 #include "relsph/solver/scene.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -513,10 +514,7 @@ void check_initial_keys(const Reader& r, const std::string& type) {
       {"stationary", {"rho_ref", "K", "ux"}},
       {"test_particle", {"type", "particles", "position", "velocity"}}};
   const auto contains = [](const std::vector<std::string>& names, const std::string& k) {
-    for (const auto& n : names) {
-      if (n == k) return true;
-    }
-    return false;
+    return std::ranges::find(names, k) != names.end();
   };
   const toml::table* initial = r.find("initial") ? r.find("initial")->as_table() : nullptr;
   if (!initial) return;

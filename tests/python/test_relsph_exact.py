@@ -408,7 +408,8 @@ MICHEL_TABLE = [
 @pytest.mark.parametrize("gamma, r, rho, ur, ut, drdt", MICHEL_TABLE)
 def test_michel_reproduces_the_document_table(gamma, r, rho, ur, ut, drdt):
     s = rx.MichelAccretion(gamma).at(float(r))
-    assert s["n"] == pytest.approx(rho, rel=5e-12)
+    # rho is printed to 13 significant digits: half a unit of the last one.
+    assert s["n"] == pytest.approx(rho, abs=5e-13 * 10.0 ** math.floor(math.log10(rho)))
     assert s["ur"] == pytest.approx(ur, abs=5e-13)
     assert s["ut"] == pytest.approx(ut, abs=5e-13)
     assert s["drdt"] == pytest.approx(drdt, abs=5e-13)

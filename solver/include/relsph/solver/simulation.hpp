@@ -168,8 +168,6 @@ class Simulation {
         stage_fraction = b * (stage_fraction + 1.0);
         const double t_next = t_ + stage_fraction * dt;
         const bool last_stage = k + 1 == rk_.stages;
-        (void)last_stage;
-        (void)t_next;
         int outside = 0;
         if constexpr (curved) {
           if (last_stage) {
