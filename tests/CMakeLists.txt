@@ -25,10 +25,12 @@ target_compile_definitions(relsph_exact_tests PRIVATE
 gtest_discover_tests(relsph_exact_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(relsph_solver_tests
+  unit/solver/test_dissipation_switch.cpp
   unit/solver/test_kernels.cpp
   unit/solver/test_metric.cpp
   unit/solver/test_neighbours.cpp
   unit/solver/test_pair_sums.cpp
+  unit/solver/test_reconstruction.cpp
   unit/solver/test_recovery.cpp
   unit/solver/test_run.cpp
   unit/solver/test_scene.cpp

@@ -77,8 +77,13 @@ const Schema& scene_schema() {
                               {"noise_floor", number()},
                               {"shock_floor", number()},
                               {"noise_trigger", boolean()},
+                              {"shock_trigger", boolean()},
+                              {"entropy_trigger", boolean()},
+                              {"entropy_rate_low", number()},
+                              {"entropy_rate_high", number()},
                               {"indicator", string()},
-                              {"energy", string()}});
+                              {"energy", string()},
+                              {"reconstruction", string()}});
     s["time"] = table({{"integrator", string()},
                        {"cfl", number()},
                        {"t_end", number()},
@@ -648,10 +653,19 @@ Scene build_scene(toml::table root, const std::string& origin,
   d.noise_floor = r.number("dissipation.noise_floor", d.noise_floor);
   d.shock_floor = r.number("dissipation.shock_floor", d.shock_floor);
   d.noise_trigger = r.boolean("dissipation.noise_trigger", d.noise_trigger);
+  d.shock_trigger = r.boolean("dissipation.shock_trigger", d.shock_trigger);
+  d.entropy_trigger = r.boolean("dissipation.entropy_trigger", d.entropy_trigger);
+  d.entropy_rate_low = r.number("dissipation.entropy_rate_low", d.entropy_rate_low);
+  d.entropy_rate_high = r.number("dissipation.entropy_rate_high", d.entropy_rate_high);
   d.pressure_indicator =
       r.choice("dissipation.indicator", "density", {"density", "pressure"}) == "pressure";
   d.energy_all_pairs =
       r.choice("dissipation.energy", "approaching", {"all_pairs", "approaching"}) == "all_pairs";
+  const std::string limiter =
+      r.choice("dissipation.reconstruction", "none", {"none", "van_leer", "minmod"});
+  d.reconstruction = limiter == "van_leer" ? SlopeLimiter::VanLeer
+                     : limiter == "minmod" ? SlopeLimiter::Minmod
+                                           : SlopeLimiter::None;
   s.K_initial = r.number("dissipation.K_initial", d.K_min);
   require(d.K >= 0.0, r, "dissipation.K", "must be >= 0");
   require(d.K_min >= 0.0 && d.K_min <= d.K_max, r, "dissipation.K_min",
@@ -660,6 +674,12 @@ Scene build_scene(toml::table root, const std::string& origin,
   require(d.A_shock > 0.0, r, "dissipation.A_shock", "must be > 0");
   require(d.A_noise > 0.0, r, "dissipation.A_noise", "must be > 0");
   require(s.K_initial >= 0.0, r, "dissipation.K_initial", "must be >= 0");
+  require(d.entropy_rate_low > 0.0, r, "dissipation.entropy_rate_low", "must be > 0");
+  require(d.entropy_rate_high > d.entropy_rate_low, r, "dissipation.entropy_rate_high",
+          "must exceed dissipation.entropy_rate_low");
+  require(d.reconstruction == SlopeLimiter::None || s.dissipation != "none", r,
+          "dissipation.reconstruction",
+          "limits the dissipation, so it needs dissipation.scheme = \"constant\" or \"switch\"");
 
   s.integrator = r.choice("time.integrator", "rk3", {"euler", "rk2", "rk3"});
   s.cfl = r.number("time.cfl", 0.3);

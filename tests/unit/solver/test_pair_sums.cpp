@@ -82,8 +82,23 @@ ParticleSet<D> all_images(const ParticleSet<D>& real, const Domain& dom) {
   return out;
 }
 
+// dS/dx of every image by its own brute-force sum over all images (reconstruction.hpp), so that
+// the solver's copy of the sources' slopes to their ghosts (with mirror reversals) is checked too.
+template <class Kernel, int D>
+std::vector<SlopeMatrix<D>> brute_force_slopes(const ParticleSet<D>& images) {
+  std::vector<SlopeMatrix<D>> slopes(images.size());
+  for (std::size_t a = 0; a < images.size(); ++a) {
+    MomentumSlopeSums<D> sums;
+    for (std::size_t b = 0; b < images.size(); ++b)
+      momentum_slope_pair<Kernel, D>(images, a, images.h[a], b, sums);
+    slopes[a] = sums.grad_S * sums.moment.inverse();
+  }
+  return slopes;
+}
+
 template <int D>
-void compare_with_brute_force(const Domain& dom, int side, unsigned seed) {
+void compare_with_brute_force(const Domain& dom, int side, unsigned seed,
+                              SlopeLimiter reconstruction = SlopeLimiter::None) {
   using Phys = Switched<D>;
   using Kernel = typename Phys::Kernel;
   using Ops = KernelOps<Kernel, D>;
@@ -91,6 +106,7 @@ void compare_with_brute_force(const Domain& dom, int side, unsigned seed) {
   params.eta = 1.2;
   params.domain = dom;
   params.dissipation.energy_all_pairs = false;
+  params.dissipation.reconstruction = reconstruction;
   Simulation<Phys> sim(IdealGasEos{5.0 / 3.0}, params, random_state<D>(side, seed));
   const Derivatives<D> rates = sim.evaluate_rates();
   const ParticleSet<D>& p = sim.particles();
@@ -100,6 +116,7 @@ void compare_with_brute_force(const Domain& dom, int side, unsigned seed) {
   const ParticleSet<D> images = all_images(real, dom);
   ForceFactors<D> factors;
   compute_force_factors<Phys>(images, factors, 1);
+  if (reconstruction != SlopeLimiter::None) factors.slopes = brute_force_slopes<Kernel, D>(images);
   DissipationParams diss = params.dissipation;
 
   std::size_t checked_pairs = 0;
@@ -178,6 +195,22 @@ TEST(PairSums, EqualBruteForceWithWallsAndPeriodicAxes) {
   Domain line;
   line.axis[0] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
   compare_with_brute_force<1>(line, 40, 6);
+}
+
+// The reconstruction-limited dissipation (slopes of S, their ghost copies, f_ab in each pair).
+TEST(PairSums, EqualBruteForceWithReconstructionLimitedDissipation) {
+  compare_with_brute_force<1>(periodic_box(1), 40, 7, SlopeLimiter::VanLeer);
+  compare_with_brute_force<2>(periodic_box(2), 14, 8, SlopeLimiter::Minmod);
+  Domain two = periodic_box(2);
+  two.axis[1] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
+  compare_with_brute_force<2>(two, 14, 9, SlopeLimiter::VanLeer);
+  Domain three = periodic_box(3);
+  three.axis[0] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Open};
+  three.axis[2] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
+  compare_with_brute_force<3>(three, 7, 10, SlopeLimiter::VanLeer);
+  Domain line;
+  line.axis[0] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
+  compare_with_brute_force<1>(line, 40, 11, SlopeLimiter::Minmod);
 }
 
 }  // namespace

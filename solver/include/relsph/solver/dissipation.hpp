@@ -19,6 +19,9 @@
 
 namespace relsph::solver {
 
+/// The slope limiter of reconstruction-limited dissipation (reconstruction.hpp).
+enum class SlopeLimiter { None, VanLeer, Minmod };
+
 struct DissipationParams {
   double K = 0.5;             ///< constant scheme: the dissipation parameter
   double K_min = 0.0;         ///< switch: floor the parameter decays to
@@ -35,7 +38,16 @@ struct DissipationParams {
   /// contact discontinuities, which jump in N but not in P, do not trigger dissipation.
   bool pressure_indicator = false;
   bool energy_all_pairs = false;  ///< energy term on receding pairs too
+  /// K_ab scaled by the reconstruction limiter f_ab of reconstruction.hpp (one extra gradient
+  /// pass per stage where some K > 0), with this slope limiter.
+  SlopeLimiter reconstruction = SlopeLimiter::None;
   bool noise_trigger = true;
+  bool shock_trigger = true;
+  /// switch: the entropy trigger of dissipation_switch.hpp, between the rates E_0 and E_1
+  /// (Rosswog 2020: 1e-4 and 5e-2).
+  bool entropy_trigger = false;
+  double entropy_rate_low = 1e-4;
+  double entropy_rate_high = 5e-2;
 };
 
 struct NoDissipation {

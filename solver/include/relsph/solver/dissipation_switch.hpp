@@ -5,7 +5,14 @@
 //                  where -div v > shock_floor c_s/h and the compression strengthens;
 //   noise trigger: |S1~/S2 - 1| with S1 = sum div v_b, S2 = sum |div v_b| over the neighbours
 //                  within h_a (S1~ = -S1 where div v_a < 0), zero below noise_floor c_s/h;
-//   K_des = max(K_max A/(A_shock + A), K_max A_n/(A_noise + A_n));
+//   entropy trigger (optional, after Rosswog 2020, ApJ 898, 60): the heat taken up per baryon
+//                  over the last step, dq = du - Pbar/nbar^2 dn (the first law; EOS-independent,
+//                  d ln s for an ideal gas), as a rate E = |dq|/u tau/dt on tau = h/v_sig, and
+//                  K_entropy = K_max S(x), S(x) = 6x^5 - 15x^4 + 10x^3,
+//                  x = clamp(ln(E/E_0) / ln(E_1/E_0), 0, 1). It does not fire at a contact in
+//                  pressure balance, where the noise trigger does;
+//   K_des = max(K_max A/(A_shock + A), K_max A_n/(A_noise + A_n), K_entropy), each trigger
+//   that is switched off contributing 0;
 //   K decays over the last step as dK/dt = -(K - K_min)/tau, tau = decay h / min_b v_sig,ab,
 //   then jumps to K_des where that is larger.
 #include <Eigen/LU>
@@ -25,10 +32,29 @@ namespace relsph::solver {
 /// noise indicator.
 inline double desired_dissipation(const DissipationParams& d, double shock_indicator,
                                   bool compressing, double noise_indicator) {
-  const double k_shock =
-      compressing ? d.K_max * shock_indicator / (d.A_shock + shock_indicator) : 0.0;
+  const double k_shock = compressing && d.shock_trigger
+                             ? d.K_max * shock_indicator / (d.A_shock + shock_indicator)
+                             : 0.0;
   const double k_noise = d.K_max * noise_indicator / (d.A_noise + noise_indicator);
   return std::max(k_shock, k_noise);
+}
+
+/// K_entropy of the entropy trigger from the dimensionless entropy rate E = |dq|/u tau/dt.
+inline double entropy_dissipation(const DissipationParams& d, double rate) {
+  if (!(rate > d.entropy_rate_low)) return 0.0;
+  const double x = std::min(1.0, std::log(rate / d.entropy_rate_low) /
+                                     std::log(d.entropy_rate_high / d.entropy_rate_low));
+  return d.K_max * x * x * x * (10.0 + x * (-15.0 + 6.0 * x));
+}
+
+/// The entropy rate E = |dq|/u tau/dt of one particle between two step boundaries:
+/// dq = u1 - u0 - (P0/n0^2 + P1/n1^2)/2 (n1 - n0), tau = h/v_sig.
+inline double entropy_rate(double n0, double u0, double p0, double n1, double u1, double p1,
+                           double tau, double dt) {
+  const double dq = (u1 - u0) - 0.5 * (p0 / (n0 * n0) + p1 / (n1 * n1)) * (n1 - n0);
+  const double u = std::max(u0, u1);
+  if (!(u > 0.0) || !(dt > 0.0)) return 0.0;
+  return std::abs(dq) / u * tau / dt;
 }
 
 /// Velocity divergence and |grad N|, |grad P| of every real particle (gradient_pair).
@@ -90,10 +116,17 @@ class DissipationSwitch {
   void reset(std::size_t n_real) {
     div_prev_.assign(n_real, 0.0);
     vsig_min_.assign(n_real, 0.0);
+    n_prev_.assign(n_real, 0.0);
+    u_prev_.assign(n_real, 0.0);
+    p_prev_.assign(n_real, 0.0);
   }
-  /// The fields that follow the real particles when they are re-ordered.
-  std::vector<double>& previous_divergence() { return div_prev_; }
-  std::vector<double>& smallest_signal_speed() { return vsig_min_; }
+  /// Calls f on each per-particle field that follows the real particles when they are
+  /// re-ordered.
+  template <class F>
+  void for_each_field(F&& f) {
+    for (std::vector<double>* field : {&div_prev_, &vsig_min_, &n_prev_, &u_prev_, &p_prev_})
+      f(*field);
+  }
 
   /// Decays K over the last step `dt_prev` (0 at the start) and raises it to K_des.
   template <class Nb>
@@ -118,7 +151,19 @@ class DissipationSwitch {
                                (dt_prev > 0.0 ? div_[i] - div_prev_[i] < 0.0 : true);
       const double shock = d.pressure_indicator ? p.h[i] * grad_p_[i] / std::max(p.P[i], 1e-300)
                                                 : p.h[i] * grad_n_[i] / p.N[i];
-      p.K[i] = std::max(p.K[i], desired_dissipation(d, shock, compressing, noise_[i]));
+      double k_des = desired_dissipation(d, shock, compressing, noise_[i]);
+      if (d.entropy_trigger) {
+        if (dt_prev > 0.0) {
+          const double tau = p.h[i] / std::max(vsig_min_[i], p.cs[i]);
+          k_des = std::max(
+              k_des, entropy_dissipation(d, entropy_rate(n_prev_[i], u_prev_[i], p_prev_[i], p.n[i],
+                                                         p.u[i], p.P[i], tau, dt_prev)));
+        }
+        n_prev_[i] = p.n[i];
+        u_prev_[i] = p.u[i];
+        p_prev_[i] = p.P[i];
+      }
+      p.K[i] = std::max(p.K[i], k_des);
       div_prev_[i] = div_[i];
     }
     for (std::size_t g = nr; g < p.size(); ++g) p.K[g] = p.K[p.source[g]];
@@ -136,6 +181,9 @@ class DissipationSwitch {
   std::vector<double> grad_p_;
   std::vector<double> noise_;
   std::vector<double> vsig_min_;
+  std::vector<double> n_prev_;  ///< entropy trigger: n, u, P at the last step's first stage
+  std::vector<double> u_prev_;
+  std::vector<double> p_prev_;
 };
 
 }  // namespace relsph::solver

@@ -88,6 +88,11 @@ void compute_derivatives(const ParticleSet<Physics::D>& p, const Nb& nb,
   const std::size_t nr = p.n_real;
   out.resize(nr);
   compute_force_factors<Physics>(p, factors, threads);
+  if constexpr (Physics::Dissipation::enabled) {
+    if (diss.reconstruction != SlopeLimiter::None)
+      compute_momentum_slopes<typename Physics::Kernel, D>(p, nb, Physics::Dissipation::evolves,
+                                                           factors.slopes, threads);
+  }
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t a = 0; a < nr; ++a) {
     const ForceSelf<D> self = make_force_self(p, factors, a);

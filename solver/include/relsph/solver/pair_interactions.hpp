@@ -20,6 +20,7 @@
 #include "relsph/solver/metric.hpp"
 #include "relsph/solver/metric_terms.hpp"
 #include "relsph/solver/particles.hpp"
+#include "relsph/solver/reconstruction.hpp"
 
 namespace relsph::solver {
 
@@ -53,6 +54,7 @@ struct ForceFactors {
   std::vector<double> grad_norm;      ///< sigma / h^(D+1)
   std::vector<double> pressure_term;  ///< sqrt(-g) P / (N^2 Omega) (flat: P / (N^2 Omega))
   const std::vector<LocalMetric<D>>* metric = nullptr;  ///< curved metric: at every particle
+  std::vector<SlopeMatrix<D>> slopes;                   ///< reconstruction: dS/dx at every particle
 };
 
 /// What the force loop holds of particle a while it visits a's neighbours.
@@ -147,6 +149,11 @@ inline void force_pair(const ParticleSet<Physics::D>& p, const ForceFactors<Phys
     if (!(va_par - vb_par < 0.0) && !diss.energy_all_pairs) return;  // receding: no dissipation
     double k_ab = diss.K;
     if constexpr (Diss::evolves) k_ab = 0.5 * (p.K[a.index] + p.K[b]);
+    if (diss.reconstruction != SlopeLimiter::None && k_ab > 0.0) {
+      k_ab *= reconstruction_factor(diss.reconstruction, (p.S[a.index] - p.S[b]).dot(e),
+                                    directional_slope<D>(f.slopes[a.index], e),
+                                    directional_slope<D>(f.slopes[b], e), rr);
+    }
     const double coeff = k_ab * vsig / (0.5 * (p.N[a.index] + p.N[b]));
     const double dw_bar = 0.5 * (dwa + dwb);
     const bool approaching = va_par - vb_par < 0.0;

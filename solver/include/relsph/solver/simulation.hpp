@@ -337,8 +337,7 @@ class Simulation {
       }
     });
     if constexpr (with_K) {
-      apply(switch_.previous_divergence(), scratch_real_);
-      apply(switch_.smallest_signal_speed(), scratch_real_);
+      switch_.for_each_field([&](std::vector<double>& field) { apply(field, scratch_real_); });
     }
   }
 
