@@ -64,6 +64,9 @@ void register_verify_command(CLI::App& parent, int& exit_status) {
       "--shard", *shard,
       "I/N: run every N-th job of the tier from the I-th (1 <= I <= N) and write DIR/shard.json; "
       "relsph report --merge combines the shards");
+  cmd->add_option("--set", o->overrides,
+                  "override a key of every scene verified: section.key=value (repeatable; "
+                  "a sweep against the baseline, so the regression gates may fail)");
   auto scaling = std::make_shared<bool>(true);
   cmd->add_flag("!--no-scaling", *scaling, "full tier: skip the cost-against-particle-number runs");
   cmd->callback([o, suite, scenes, scene_dir, baseline, data_dir, scaling, shard, report_option,
@@ -80,7 +83,11 @@ void register_verify_command(CLI::App& parent, int& exit_status) {
       if (o->bless)
         throw UsageError(
             "--bless: bless from the merged report (relsph report --merge), not from a shard");
+      if (!o->overrides.empty())
+        throw UsageError("--set: not with --shard (the merge checks the scene files as they are)");
     }
+    if (o->bless && !o->overrides.empty())
+      throw UsageError("--bless: the baseline holds the scenes as they are, not with --set");
     o->scenes.clear();
     std::stringstream ss(*scenes);
     for (std::string item; std::getline(ss, item, ',');) {

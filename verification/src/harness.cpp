@@ -273,6 +273,7 @@ int run_harness(const HarnessOptions& opt) {
         std::find(opt.scenes.begin(), opt.scenes.end(), s.name) == opt.scenes.end()) {
       continue;
     }
+    if (!opt.overrides.empty()) s = solver::load_scene(f, opt.overrides);
     VerifySpec spec = read_verify_spec(s);
     // Front windows are checked against the exact reference now, not after the runs.
     if (!spec.fronts.empty() && is_point_reference(spec.reference)) {

@@ -48,6 +48,7 @@ HarnessOptions options(const fs::path& dir) {
 TEST(Gates, ShockTubeWithoutDissipationFails) {
   const fs::path dir = scene_variant("shocktube_mild", "nodiss",
                                      {{"scheme = \"switch\"", "scheme = \"none\""},
+                                      {"reconstruction = \"van_leer\"", ""},
                                       {"quick = \\[200, 400, 800\\]", "quick = [200, 400]"},
                                       {"particles = 800", "particles = 400"}});
   const int status = run_harness(options(dir));
@@ -85,6 +86,36 @@ TEST(Gates, TightenedBoundsFailAndPassingBoundsPass) {
   const fs::path good = scene_variant("sine_advection", "good",
                                       {{"quick = \\[200, 400, 800\\]", "quick = [200, 400]"}});
   EXPECT_EQ(run_harness(options(good)), 0);
+}
+
+TEST(Gates, OverridesReachEveryRunAndKeepTheCacheApart) {
+  // verify --set: with eta = 1.5 the lattice-sum bias of M4 stalls the sine advection at
+  // L1(n) ~ 1e-3 (README, "Kernel and eta"), so the gate at 400 particles (2.6e-5) must fail; the
+  // overridden runs must not be served from the plain scene's cache, nor the reverse.
+  const fs::path dir = scene_variant("sine_advection", "overrides",
+                                     {{"quick = \\[200, 400, 800\\]", "quick = [200, 400]"}});
+  HarnessOptions o = options(dir);
+  EXPECT_EQ(run_harness(o), 0);
+  o.overrides = {"physics.eta=1.5"};
+  EXPECT_EQ(run_harness(o), 1);
+  auto m = nlohmann::json::parse(read(dir / "report" / "metrics.json"));
+  const auto& scene = m["scenes"]["sine_advection"];
+  EXPECT_FALSE(scene["runs"][0]["cached"].get<bool>());
+  EXPECT_GT(scene["runs"][1]["L1"]["n"].get<double>(), 1e-4);
+  o.overrides.clear();
+  EXPECT_EQ(run_harness(o), 0);
+  m = nlohmann::json::parse(read(dir / "report" / "metrics.json"));
+  // The overridden runs took the plain runs' place in the report's run directory: rerun.
+  EXPECT_FALSE(m["scenes"]["sine_advection"]["runs"][0]["cached"].get<bool>());
+  EXPECT_LT(m["scenes"]["sine_advection"]["runs"][1]["L1"]["n"].get<double>(), 2.6e-5);
+  // A key the schema does not know is refused, naming it.
+  o.overrides = {"physics.no_such_key=1"};
+  try {
+    run_harness(o);
+    ADD_FAILURE() << "an unknown override key was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("physics.no_such_key"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Gates, RegressionAgainstABaselineDetectsGrowth) {

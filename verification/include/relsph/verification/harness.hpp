@@ -15,6 +15,9 @@ struct HarnessOptions {
   std::string tier = "full";        ///< quick | full
   std::vector<std::string> scenes;  ///< scene names; empty: every scene in scene_dir
   std::filesystem::path scene_dir;  ///< where the scene files are
+  /// "section.key=value" applied to every scene (a sweep: base scenes plus overrides); they
+  /// enter each scene's resolved text, so the run cache and the report keep them apart.
+  std::vector<std::string> overrides;
   std::filesystem::path report_dir = "report";
   std::filesystem::path baseline;       ///< regression baseline (verification/baseline.json)
   std::filesystem::path python;         ///< interpreter for the report (Debian's python3)
