@@ -34,7 +34,8 @@ add_executable(relsph_solver_tests
   unit/solver/test_recovery.cpp
   unit/solver/test_run.cpp
   unit/solver/test_scene.cpp
-  unit/solver/test_simulation.cpp)
+  unit/solver/test_simulation.cpp
+  unit/solver/test_time_step.cpp)
 target_link_libraries(relsph_solver_tests PRIVATE relsph::solver GTest::gtest_main relsph_warnings)
 target_compile_definitions(relsph_solver_tests PRIVATE RELSPH_SCENE_DIR="${PROJECT_SOURCE_DIR}/verification/scenes")
 gtest_discover_tests(relsph_solver_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

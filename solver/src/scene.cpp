@@ -85,6 +85,7 @@ const Schema& scene_schema() {
                               {"energy", string()},
                               {"reconstruction", string()}});
     s["time"] = table({{"integrator", string()},
+                       {"courant_speed", string()},
                        {"cfl", number()},
                        {"t_end", number()},
                        {"dt", number()},
@@ -682,6 +683,7 @@ Scene build_scene(toml::table root, const std::string& origin,
           "limits the dissipation, so it needs dissipation.scheme = \"constant\" or \"switch\"");
 
   s.integrator = r.choice("time.integrator", "rk3", {"euler", "rk2", "rk3"});
+  s.courant_speed = r.choice("time.courant_speed", "lab", {"lab", "flow"});
   s.cfl = r.number("time.cfl", 0.3);
   require(s.cfl > 0.0 && s.cfl <= 4.0, r, "time.cfl", "must lie in (0, 4]");
   s.t_end = r.required_number("time.t_end");

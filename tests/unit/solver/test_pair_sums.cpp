@@ -98,7 +98,8 @@ std::vector<SlopeMatrix<D>> brute_force_slopes(const ParticleSet<D>& images) {
 
 template <int D>
 void compare_with_brute_force(const Domain& dom, int side, unsigned seed,
-                              SlopeLimiter reconstruction = SlopeLimiter::None) {
+                              SlopeLimiter reconstruction = SlopeLimiter::None,
+                              CourantSpeed courant = CourantSpeed::Lab) {
   using Phys = Switched<D>;
   using Kernel = typename Phys::Kernel;
   using Ops = KernelOps<Kernel, D>;
@@ -107,6 +108,7 @@ void compare_with_brute_force(const Domain& dom, int side, unsigned seed,
   params.domain = dom;
   params.dissipation.energy_all_pairs = false;
   params.dissipation.reconstruction = reconstruction;
+  params.courant_speed = courant;
   Simulation<Phys> sim(IdealGasEos{5.0 / 3.0}, params, random_state<D>(side, seed));
   const Derivatives<D> rates = sim.evaluate_rates();
   const ParticleSet<D>& p = sim.particles();
@@ -115,6 +117,7 @@ void compare_with_brute_force(const Domain& dom, int side, unsigned seed,
   real.resize(nr, true, true);
   const ParticleSet<D> images = all_images(real, dom);
   ForceFactors<D> factors;
+  factors.flow_courant = courant == CourantSpeed::Flow;
   compute_force_factors<Phys>(images, factors, 1);
   if (reconstruction != SlopeLimiter::None) factors.slopes = brute_force_slopes<Kernel, D>(images);
   DissipationParams diss = params.dissipation;
@@ -159,6 +162,10 @@ void compare_with_brute_force(const Domain& dom, int side, unsigned seed,
     }
     EXPECT_NEAR(rates.deps[a], sum.deps, 1e-12 * deps_abs + 1e-300) << "deps of particle " << a;
     EXPECT_EQ(rates.vsig_max[a], sum.vsig_max) << "signal speed of particle " << a;
+    if (courant == CourantSpeed::Flow) {
+      EXPECT_EQ(rates.vsig_courant[a], sum.vsig_courant) << "Courant speed of particle " << a;
+      EXPECT_GT(sum.vsig_courant, 0.0);
+    }
   }
   // Every particle had neighbours (the comparison is not vacuous).
   EXPECT_GT(checked_pairs, nr * (D == 1 ? 2 : D == 2 ? 8 : 20));
@@ -211,6 +218,19 @@ TEST(PairSums, EqualBruteForceWithReconstructionLimitedDissipation) {
   Domain line;
   line.axis[0] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
   compare_with_brute_force<1>(line, 40, 11, SlopeLimiter::Minmod);
+}
+
+// The Courant speed relative to the flow (time.courant_speed = "flow"): the pair's closing signal
+// speed and K_ab v_sig,ab, summed like the signal speed (with mirror images' reversed velocity).
+TEST(PairSums, EqualBruteForceWithTheFlowCourantSpeed) {
+  compare_with_brute_force<1>(periodic_box(1), 40, 12, SlopeLimiter::None, CourantSpeed::Flow);
+  Domain two = periodic_box(2);
+  two.axis[1] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
+  compare_with_brute_force<2>(two, 14, 13, SlopeLimiter::VanLeer, CourantSpeed::Flow);
+  compare_with_brute_force<3>(periodic_box(3), 7, 14, SlopeLimiter::None, CourantSpeed::Flow);
+  Domain line;
+  line.axis[0] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
+  compare_with_brute_force<1>(line, 40, 15, SlopeLimiter::VanLeer, CourantSpeed::Flow);
 }
 
 }  // namespace

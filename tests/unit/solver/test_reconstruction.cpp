@@ -92,13 +92,19 @@ void slopes_exact_for_linear_momentum(unsigned seed) {
   std::vector<SlopeMatrix<D>> slopes;
   compute_momentum_slopes<Kernel, D>(p, nb, false, slopes, 1);
   for (std::size_t i = 0; i < n; ++i)
-    EXPECT_LT((slopes[i] - g0).cwiseAbs().maxCoeff(), 1e-11) << "particle " << i << " (D = " << D
-                                                             << ")";
+    EXPECT_LT((slopes[i] - g0).cwiseAbs().maxCoeff(), 1e-11)
+        << "particle " << i << " (D = " << D << ")";
 }
 
-TEST(Reconstruction, SlopesAreExactForLinearMomentumIn1D) { slopes_exact_for_linear_momentum<1>(1); }
-TEST(Reconstruction, SlopesAreExactForLinearMomentumIn2D) { slopes_exact_for_linear_momentum<2>(2); }
-TEST(Reconstruction, SlopesAreExactForLinearMomentumIn3D) { slopes_exact_for_linear_momentum<3>(3); }
+TEST(Reconstruction, SlopesAreExactForLinearMomentumIn1D) {
+  slopes_exact_for_linear_momentum<1>(1);
+}
+TEST(Reconstruction, SlopesAreExactForLinearMomentumIn2D) {
+  slopes_exact_for_linear_momentum<2>(2);
+}
+TEST(Reconstruction, SlopesAreExactForLinearMomentumIn3D) {
+  slopes_exact_for_linear_momentum<3>(3);
+}
 
 }  // namespace
 }  // namespace relsph::solver

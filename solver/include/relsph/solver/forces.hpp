@@ -22,11 +22,14 @@ struct Derivatives {
   std::vector<double> deps;
   std::vector<double> vsig_max;  ///< max over pairs of v_sig,ab
   std::vector<double> vsig_min;  ///< min over pairs of v_sig,ab
+  /// ForceFactors::flow_courant: max over pairs of the signal speed relative to the flow
+  std::vector<double> vsig_courant;
   void resize(std::size_t n) {
     dS.resize(n);
     deps.resize(n);
     vsig_max.resize(n);
     vsig_min.resize(n);
+    vsig_courant.resize(n);
   }
 };
 
@@ -42,7 +45,13 @@ void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors<Physic
   f.hinv.resize(total);
   f.grad_norm.resize(total);
   f.pressure_term.resize(total);
-  if constexpr (D == 1) f.alpha.resize(total);
+  if constexpr (D == 1) {
+    f.alpha.resize(total);
+    if (f.flow_courant) {
+      f.lambda_plus.resize(total);
+      f.lambda_minus.resize(total);
+    }
+  }
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < total; ++i) {
     const double hinv = 1.0 / p.h[i];
@@ -52,7 +61,11 @@ void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors<Physic
     if constexpr (Physics::grad_h) omega = p.omega[i];
     f.pressure_term[i] = p.P[i] / (p.N[i] * p.N[i] * omega);
     if constexpr (Physics::Metric::is_flat) {
-      if constexpr (D == 1) f.alpha[i] = extreme_signal_speed(p.v[i][0], 0.0, p.gamma[i], p.cs[i]);
+      if constexpr (D == 1) {
+        f.alpha[i] = extreme_signal_speed(p.v[i][0], 0.0, p.gamma[i], p.cs[i]);
+        if (f.flow_courant)
+          signal_speeds(p.v[i][0], 0.0, p.gamma[i], p.cs[i], f.lambda_plus[i], f.lambda_minus[i]);
+      }
     } else {
       // SPEC.md §3: sqrt(-g_a) P_a / N*_a^2 (and Omega_a), with N* the summed density.
       const LocalMetric<D>& m = (*f.metric)[i];
@@ -60,6 +73,10 @@ void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors<Physic
       if constexpr (D == 1) {
         f.alpha[i] =
             extreme_coordinate_signal_speed<D>(m, p.v[i], p.gamma[i], p.cs[i], Vec<D>::Ones());
+        if (f.flow_courant) {
+          coordinate_signal_speeds<D>(m, p.v[i], p.gamma[i], p.cs[i], Vec<D>::Ones(),
+                                      f.lambda_plus[i], f.lambda_minus[i]);
+        }
       }
     }
   }
@@ -109,6 +126,7 @@ void compute_derivatives(const ParticleSet<Physics::D>& p, const Nb& nb,
     out.deps[a] = sum.deps;
     out.vsig_max[a] = sum.vsig_max;
     out.vsig_min[a] = std::isfinite(sum.vsig_min) ? sum.vsig_min : 0.0;
+    out.vsig_courant[a] = sum.vsig_courant;
   }
 }
 

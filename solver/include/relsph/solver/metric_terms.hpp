@@ -87,10 +87,10 @@ Eigen::Matrix<double, D + 1, 1> metric_source(const LocalMetric<D>& m, const Vec
 /// characteristics of a fluid with Eulerian velocity V^i, its Lorentz factor W and sound speed
 /// cs (Banyuls et al. 1997): lambda = alpha sqrt(gamma^ee) lambda_flat(V_n, V_perp^2) - beta^e,
 /// V_n = V^e / sqrt(gamma^ee) the component along the unit normal of the local frame.
-/// Returns max(0, lambda+, -lambda-).
+/// Sets lp, lm to lambda+ and lambda-.
 template <int D>
-double extreme_coordinate_signal_speed(const LocalMetric<D>& m, const Vec<D>& v, double W,
-                                       double cs, const Vec<D>& e) {
+void coordinate_signal_speeds(const LocalMetric<D>& m, const Vec<D>& v, double W, double cs,
+                              const Vec<D>& e, double& lp, double& lm) {
   const auto gi = m.gamma_inv;
   const Vec<D> beta = m.beta;
   const Vec<D> V_up = (v + beta) / m.alpha;
@@ -99,12 +99,21 @@ double extreme_coordinate_signal_speed(const LocalMetric<D>& m, const Vec<D>& v,
   const double V_n = V_up.dot(e) / root_gee;
   const double V2 = (W * W - 1.0) / (W * W);
   const double V_perp2 = std::max(0.0, V2 - V_n * V_n);
-  double lp = 0.0;
-  double lm = 0.0;
   signal_speeds(V_n, V_perp2, W, cs, lp, lm);
   const double scale = m.alpha * root_gee;
   const double beta_e = beta.dot(e);
-  return std::max({0.0, scale * lp - beta_e, -(scale * lm - beta_e)});
+  lp = scale * lp - beta_e;
+  lm = scale * lm - beta_e;
+}
+
+/// max(0, lambda+, -lambda-) of coordinate_signal_speeds.
+template <int D>
+double extreme_coordinate_signal_speed(const LocalMetric<D>& m, const Vec<D>& v, double W,
+                                       double cs, const Vec<D>& e) {
+  double lp = 0.0;
+  double lm = 0.0;
+  coordinate_signal_speeds<D>(m, v, W, cs, e, lp, lm);
+  return std::max({0.0, lp, -lm});
 }
 
 }  // namespace relsph::solver

@@ -55,6 +55,11 @@ struct ForceFactors {
   std::vector<double> pressure_term;  ///< sqrt(-g) P / (N^2 Omega) (flat: P / (N^2 Omega))
   const std::vector<LocalMetric<D>>* metric = nullptr;  ///< curved metric: at every particle
   std::vector<SlopeMatrix<D>> slopes;                   ///< reconstruction: dS/dx at every particle
+  /// time.courant_speed = "flow": also sum the pair's signal speed relative to the particles'
+  /// own motion (ForceSums::vsig_courant); 1-D: lambda+ and lambda- along +x of every particle.
+  bool flow_courant = false;
+  std::vector<double> lambda_plus;
+  std::vector<double> lambda_minus;
 };
 
 /// What the force loop holds of particle a while it visits a's neighbours.
@@ -91,6 +96,8 @@ struct ForceSums {
   double deps = 0.0;
   double vsig_max = 0.0;
   double vsig_min = std::numeric_limits<double>::infinity();
+  /// flow_courant: max over pairs of the closing signal speed (courant_dt, time_step.hpp).
+  double vsig_courant = 0.0;
 };
 
 /// Pair b's contribution to dS_a/dt and deps_a/dt:
@@ -125,25 +132,40 @@ inline void force_pair(const ParticleSet<Physics::D>& p, const ForceFactors<Phys
   sum.dS -= nu_b * (pa * dwa + pb * dwb) * e;
   sum.deps -= nu_b * (pa * dwa * vb_par + pb * dwb * va_par);
 
-  // Signal speed from the extreme eigenvalues along the line of sight.
+  // Signal speed from the extreme eigenvalues lambda+-, along the line of sight e (from b to a).
   double va_perp2 = 0.0;
   double vb_perp2 = 0.0;
   double vsig = 0.0;
+  double lp_a = 0.0, lm_a = 0.0, lp_b = 0.0, lm_b = 0.0;
   if constexpr (D > 1 && !Physics::Metric::is_flat) {
     const std::vector<LocalMetric<D>>& m = *f.metric;
-    vsig = std::max(
-        extreme_coordinate_signal_speed<D>(m[a.index], a.v, p.gamma[a.index], p.cs[a.index], e),
-        extreme_coordinate_signal_speed<D>(m[b], vb, p.gamma[b], p.cs[b], e));
+    coordinate_signal_speeds<D>(m[a.index], a.v, p.gamma[a.index], p.cs[a.index], e, lp_a, lm_a);
+    coordinate_signal_speeds<D>(m[b], vb, p.gamma[b], p.cs[b], e, lp_b, lm_b);
+    vsig = std::max({0.0, lp_a, -lm_a, lp_b, -lm_b});
   } else if constexpr (D > 1) {
     va_perp2 = (a.v - va_par * e).squaredNorm();
     vb_perp2 = (vb - vb_par * e).squaredNorm();
-    vsig = std::max(extreme_signal_speed(va_par, va_perp2, p.gamma[a.index], p.cs[a.index]),
-                    extreme_signal_speed(vb_par, vb_perp2, p.gamma[b], p.cs[b]));
+    signal_speeds(va_par, va_perp2, p.gamma[a.index], p.cs[a.index], lp_a, lm_a);
+    signal_speeds(vb_par, vb_perp2, p.gamma[b], p.cs[b], lp_b, lm_b);
+    vsig = std::max({0.0, lp_a, -lm_a, lp_b, -lm_b});
   } else {
     vsig = std::max(f.alpha[a.index], f.alpha[b]);
+    if (f.flow_courant) {
+      // Along -x, lambda+ is minus lambda- along +x.
+      const bool plus = e[0] > 0.0;
+      lp_b = plus ? f.lambda_plus[b] : -f.lambda_minus[b];
+      lm_a = plus ? f.lambda_minus[a.index] : -f.lambda_plus[a.index];
+    }
   }
   sum.vsig_max = std::max(sum.vsig_max, vsig);
   sum.vsig_min = std::min(sum.vsig_min, vsig);
+  if (f.flow_courant) {
+    // The speed at which a signal closes the gap between a and b, relative to their own motion:
+
+    // flow this is c_s (1 - v^2)/(1 - |v| c_s) along it, the wave running against the flow: the
+    // Lagrangian particles see the waves Doppler-shifted.
+    sum.vsig_courant = std::max({sum.vsig_courant, lp_b - va_par, vb_par - lm_a});
+  }
 
   if constexpr (Diss::enabled) {
     if (!(va_par - vb_par < 0.0) && !diss.energy_all_pairs) return;  // receding: no dissipation
@@ -154,6 +176,9 @@ inline void force_pair(const ParticleSet<Physics::D>& p, const ForceFactors<Phys
                                     directional_slope<D>(f.slopes[a.index], e),
                                     directional_slope<D>(f.slopes[b], e), rr);
     }
+    // The dissipative terms diffuse S and eps at the rate K_ab v_sig,ab / h: that speed bounds
+    // the step too.
+    if (f.flow_courant) sum.vsig_courant = std::max(sum.vsig_courant, k_ab * vsig);
     const double coeff = k_ab * vsig / (0.5 * (p.N[a.index] + p.N[b]));
     const double dw_bar = 0.5 * (dwa + dwb);
     const bool approaching = va_par - vb_par < 0.0;

@@ -165,6 +165,8 @@ struct Scene {
   double K_initial = 0.0;
 
   std::string integrator = "rk3";
+  /// The signal speed of the Courant limit: "lab" (R10) or "flow" (time_step.hpp).
+  std::string courant_speed = "lab";
   double cfl = 0.3;
   double t_end = 0.0;
   double dt = 0.0;  ///< test particles: the fixed step at resolution 1 (resolution R: dt / R)

@@ -16,6 +16,7 @@ inline SolverParams solver_params(const Scene& scene, int threads, long count = 
   SolverParams params;
   params.eta = scene.eta;
   params.cfl = scene.cfl;
+  params.courant_speed = scene.courant_speed == "flow" ? CourantSpeed::Flow : CourantSpeed::Lab;
   params.integrator = scene.integrator;
   params.dissipation = scene.dissipation_params;
   params.domain = domain_at_resolution(scene, count > 0 ? count : scene.initial.particles);

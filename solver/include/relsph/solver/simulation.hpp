@@ -38,6 +38,7 @@ namespace relsph::solver {
 struct SolverParams {
   double eta = 1.5;
   double cfl = 0.3;
+  CourantSpeed courant_speed = CourantSpeed::Lab;  ///< time_step.hpp
   std::string integrator = "rk3";
   DissipationParams dissipation;
   Domain domain;
@@ -93,6 +94,7 @@ class Simulation {
         metric_(metric),
         p_(std::move(initial)) {
     if constexpr (curved) factors_.metric = &metric_points_;
+    factors_.flow_courant = params_.courant_speed == CourantSpeed::Flow;
     p_.n_real = p_.x.size();
     p_.resize(p_.n_real, with_omega, with_K);
     if constexpr (with_omega) std::fill(p_.omega.begin(), p_.omega.end(), 1.0);
@@ -150,7 +152,8 @@ class Simulation {
                                      params_.threads);
         if (k == 0) {
           if constexpr (with_K) switch_.record_signal_speeds(deriv_.vsig_min, nr);
-          const double dt_cfl = courant_dt(p_, deriv_, params_.cfl, params_.threads);
+          const double dt_cfl =
+              courant_dt(p_, deriv_, params_.cfl, params_.threads, params_.courant_speed);
           const double dt_adm = admissible_dt(p_, deriv_, params_.threads, metric_points_or_null());
           dt = std::min({dt_cfl, dt_adm, dt_cap});
           if (dt_adm < dt_cfl && dt_adm < dt_cap) ++counters_.admissibility_limited;

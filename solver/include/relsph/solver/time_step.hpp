@@ -1,7 +1,13 @@
 #pragma once
 // The limits of the step size, one function each.
-//   courant_dt:      dt = C_cfl min_a h_a / v_sig,a, v_sig,a the largest pair signal speed of a
-//                    (not below its sound speed);
+//   courant_dt:      dt = C_cfl min_a h_a / v_sig,a. CourantSpeed::Lab: v_sig,a the largest
+//                    pair signal speed of a (R10; not below its sound speed), about c in a
+//                    relativistic flow. CourantSpeed::Flow: the largest speed at which a signal
+//                    closes the gap between a and a neighbour relative to their own motion, or
+//                    K_ab v_sig,ab where the dissipation acts (pair_interactions.hpp), but
+//                    not above the Lab speed; in a uniform flow c_s (1 - v^2)/(1 - |v| c_s),
+//                    since Lagrangian particles see the waves Doppler-shifted. (Approaching
+//                    pairs can close at up to 2c; the Lab limit has been stable there.)
 //   admissible_dt:   the largest dt for which a forward-Euler step keeps at least half of each
 //                    particle's thermal excess eps - sqrt(1 + S^2). Every SSP stage is a convex
 //                    combination of Euler steps and, in flat space, the admissible set
@@ -19,13 +25,18 @@
 
 namespace relsph::solver {
 
+enum class CourantSpeed { Lab, Flow };
+
 template <int D>
-double courant_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv, double cfl, int threads) {
+double courant_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv, double cfl, int threads,
+                  CourantSpeed kind = CourantSpeed::Lab) {
   double dt = std::numeric_limits<double>::infinity();
+  const bool flow = kind == CourantSpeed::Flow;
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(min : dt)
   for (std::size_t i = 0; i < p.n_real; ++i) {
     if (p.frozen[i]) continue;
-    const double speed = std::max({deriv.vsig_max[i], p.cs[i], 1e-12});
+    const double lab = std::max({deriv.vsig_max[i], p.cs[i], 1e-12});
+    const double speed = flow ? std::max(std::min(deriv.vsig_courant[i], lab), 1e-12) : lab;
     dt = std::min(dt, cfl * p.h[i] / speed);
   }
   return dt;
