@@ -56,7 +56,10 @@ const Schema& scene_schema() {
                         {"eps", number()}, {"x", number()}, {"r", number()}};
     Schema bound = fields;
     bound["particles"] = integer();
-    const Schema drift{{"baryons", number()}, {"momentum", number()}, {"energy", number()}};
+    const Schema drift{{"baryons", number()},
+                       {"momentum", number()},
+                       {"energy", number()},
+                       {"angular_momentum", number()}};
     Schema s;
     s["scene"] = table({{"name", string()}, {"description", string()}});
     s["provenance"] = table({{"source", string()}, {"notes", string()}});

@@ -116,6 +116,10 @@ bool load_cached(Job& job, const solver::Scene& scene) {
     job.result.drift_baryons = summary.at("conservation").at("baryons").get<double>();
     job.result.drift_momentum = summary.at("conservation").at("momentum").get<double>();
     job.result.drift_energy = summary.at("conservation").at("energy").get<double>();
+    if (summary.at("conservation").contains("angular_momentum")) {
+      job.result.drift_angular_momentum =
+          summary.at("conservation").at("angular_momentum").get<double>();
+    }
     job.result.summary = summary;
     return true;
   } catch (const std::exception&) {
@@ -540,6 +544,8 @@ int run_harness(const HarnessOptions& opt) {
       rj["conservation"] = {{"baryons", res.drift_baryons},
                             {"momentum", res.drift_momentum},
                             {"energy", res.drift_energy}};
+      if (std::isfinite(res.drift_angular_momentum))
+        rj["conservation"]["angular_momentum"] = res.drift_angular_momentum;
       if (res.summary.contains("counters")) rj["counters"] = res.summary["counters"];
       const bool is_reference_run = self && r == runs.back();
       if ((reference || point || trajectory) && !is_reference_run) {
@@ -626,9 +632,11 @@ int run_harness(const HarnessOptions& opt) {
       }
       // Conservation gates (every run).
       for (const auto& [what, limit] : spec.max_drift) {
-        const double value = what == "baryons"    ? res.drift_baryons
-                             : what == "momentum" ? res.drift_momentum
-                                                  : res.drift_energy;
+        const double value = what == "baryons"            ? res.drift_baryons
+                             : what == "momentum"         ? res.drift_momentum
+                             : what == "angular_momentum" ? res.drift_angular_momentum
+                                                          : res.drift_energy;
+        // NaN (not measured) fails the gate.
         gate("drift of " + what + " at N=" + std::to_string(r->particles), value, limit,
              value <= limit);
       }

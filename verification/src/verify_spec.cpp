@@ -101,6 +101,14 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
   }
   if (const toml::table* t = (*v)["max_drift"].as_table()) {
     for (const auto& [k, val] : *t) s.max_drift[std::string(k.str())] = val.value<double>().value();
+    if (s.max_drift.contains("angular_momentum") &&
+        (scene.initial.type != "vortex" || scene.dimension < 2 ||
+         scene.metric.type != "minkowski")) {
+      fail("max_drift.angular_momentum",
+           "measured for the boosted vortex only (initial.type = \"vortex\" in flat space), not "
+           "for initial.type = \"" +
+               scene.initial.type + "\"");
+    }
   }
   // Shared by the plateau and front checks: a measured field and an interval [min, max].
   const auto field_of_check = [&](const toml::table& t, const std::string& check) {

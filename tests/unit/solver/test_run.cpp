@@ -1,6 +1,7 @@
 // run_scene (solver/run.hpp): outputs, provenance, no partial output on failure, dispatch.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -194,6 +195,41 @@ TEST(Run, MultiDimensionalSetUpsThatCannotRunAreRefused) {
   EXPECT_NE(error_at(33).find("does not fit the box along y"), std::string::npos);
   EXPECT_NE(error_at(4).find("exceeds half the periodic extent"), std::string::npos);
   EXPECT_NE(error_at(400000).find("more than 80 %"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace relsph::solver
+
+namespace relsph::solver {
+namespace {
+
+// The pair forces act along the line of centres and S is parallel to v, so the semi-discrete
+// equations conserve the angular momentum J about the vortex's moving centre exactly (Noether:
+// the SPH Lagrangian is invariant under rotations), and RK3 leaves a drift of third order in dt.
+// With open faces (no periodic seam, which breaks the rotational symmetry) over t = 4 at
+// resolution 4: the drift must fall by ~8 when C_cfl halves.
+TEST(Run, VortexConservesAngularMomentumToThirdOrderInTheStep) {
+  const std::filesystem::path scene_file =
+      std::filesystem::path(RELSPH_SCENE_DIR) / "vortex_boosted_2d.toml";
+  const auto drift_at = [&](const char* cfl) {
+    RunOptions o;
+    o.particles = 4;
+    const Scene scene =
+        load_scene(scene_file, {"domain.left=open", "domain.right=open", "domain.bottom=open",
+                                "domain.top=open", "time.t_end=4", std::string("time.cfl=") + cfl});
+    return run_scene(scene, o).drift_angular_momentum;
+  };
+  const double coarse = drift_at("0.6");
+  const double fine = drift_at("0.3");
+  EXPECT_LT(coarse, 1e-4);
+  EXPECT_GT(coarse / fine, 6.0) << coarse << " " << fine;
+  EXPECT_LT(coarse / fine, 10.0) << coarse << " " << fine;
+  // Not measured where it means nothing.
+  RunOptions o;
+  o.particles = 100;
+  EXPECT_TRUE(std::isnan(
+      run_scene(parse_scene(kTube, "tube.toml", {"time.t_end=0.001", "time.snapshots=[]"}), o)
+          .drift_angular_momentum));
 }
 
 }  // namespace

@@ -72,6 +72,11 @@ TEST(VerifySpec, BadGatesNameTheFileAndKey) {
   EXPECT_NE(undeclared.find("verify.expect_failure"), std::string::npos) << undeclared;
   const std::string unknown = error_of("[verify.max_counters]\nfloors = 1\n");
   EXPECT_NE(unknown.find("floors"), std::string::npos) << unknown;
+  // The angular momentum is measured for the boosted vortex only.
+  const std::string spin = error_of(
+      "[verify.max_counters]\nrejected_steps = 1\n[verify.max_drift]\nangular_momentum = 1e-3\n");
+  EXPECT_NE(spin.find("verify.max_drift.angular_momentum"), std::string::npos) << spin;
+  EXPECT_NE(spin.find("wall_inflow"), std::string::npos) << spin;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 // listing what is supported.
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -37,6 +38,9 @@ struct RunResult {
   double drift_baryons = 0.0;   ///< |Δ Σ nu| / Σ nu
   double drift_momentum = 0.0;  ///< |Δ Σ nu S| (vector norm) / Σ nu eps(0)
   double drift_energy = 0.0;    ///< |Δ Σ nu eps| / |Σ nu eps(0)|
+  /// The boosted vortex (initial.type = vortex, flat space): |Δ J| / |J(0)| of the angular
+  /// momentum about its moving centre (angular_momentum.hpp); NaN where not measured.
+  double drift_angular_momentum = std::numeric_limits<double>::quiet_NaN();
   RunCounters counters;
   ParticleTable final_state;  ///< the real particles at the end
   nlohmann::json summary;     ///< what summary.json holds

@@ -9,6 +9,7 @@
 #include <string>
 #include <type_traits>
 
+#include "relsph/solver/angular_momentum.hpp"
 #include "relsph/solver/errors.hpp"
 #include "relsph/solver/initial_conditions.hpp"
 #include "relsph/solver/run.hpp"
@@ -204,6 +205,20 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
       Simulation<Physics> sim(make_eos<typename Physics::Eos>(scene), params, std::move(initial),
                               make_metric<typename Physics::Metric>(scene));
       const Totals<D> t0 = sim.totals();
+      // The vortex's angular momentum about its centre, which moves with the boost.
+      constexpr bool flat = Physics::Metric::is_flat;
+      const bool spins = D > 1 && flat && scene.initial.type == "vortex";
+      Vec<D> spin_centre = Vec<D>::Zero();
+      Vec<D> spin_velocity = Vec<D>::Zero();
+      for (int d = 0; d < D; ++d) {
+        spin_centre[d] = scene.initial.centre[static_cast<std::size_t>(d)];
+        spin_velocity[d] = scene.initial.boost[static_cast<std::size_t>(d)];
+      }
+      const auto spin = [&] {
+        return angular_momentum_about<D>(sim.particles(), params.domain, spin_centre, spin_velocity,
+                                         sim.time());
+      };
+      const Eigen::Vector3d j0 = spins ? spin() : Eigen::Vector3d::Zero();
       std::size_t next_snapshot = 0;
       const auto start = std::chrono::steady_clock::now();
       const double t_end = scene.t_end;
@@ -250,6 +265,7 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
       r.drift_momentum = (t1.momentum - t0.momentum).norm() /
                          (std::abs(t0.energy) > 0.0 ? std::abs(t0.energy) : 1.0);
       r.drift_energy = relative_drift(t1.energy, t0.energy, std::abs(t0.energy));
+      if (spins) r.drift_angular_momentum = (spin() - j0).norm() / j0.norm();
       r.counters = sim.counters();
       r.final_state = tabulate(sim.particles());
       r.summary = {
@@ -284,7 +300,14 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
             {"metric", scene.metric.type},
             {"integrator", scene.integrator},
             {"cfl", scene.cfl},
+            {"courant_speed", scene.courant_speed},
             {"eta", scene.eta}}}};
+      if (spins) {
+        r.summary["conservation"]["angular_momentum"] = r.drift_angular_momentum;
+        r.summary["conservation_note"] =
+            r.summary["conservation_note"].get<std::string>() +
+            "; angular_momentum: of the vortex about its moving centre, relative to its own";
+      }
       if (writing) {
         write_particles_hdf5(staging / "final.h5", r.final_state,
                              snapshot_attributes(scene, r.time, r.steps));
