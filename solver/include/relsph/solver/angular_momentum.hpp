@@ -17,8 +17,8 @@ namespace relsph::solver {
 
 /// J (three components; in 2-D only z) of the real particles about X0 + V t.
 template <int D>
-Eigen::Vector3d angular_momentum_about(const ParticleSet<D>& p, const Domain& dom,
-                                       const Vec<D>& x0, const Vec<D>& velocity, double t) {
+Eigen::Vector3d angular_momentum_about(const ParticleSet<D>& p, const Domain& dom, const Vec<D>& x0,
+                                       const Vec<D>& velocity, double t) {
   const Vec<D> centre = x0 + t * velocity;
   Eigen::Vector3d j = Eigen::Vector3d::Zero();
   Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
