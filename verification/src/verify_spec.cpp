@@ -105,9 +105,10 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
         (scene.initial.type != "vortex" || scene.dimension < 2 ||
          scene.metric.type != "minkowski")) {
       fail("max_drift.angular_momentum",
-           "measured for the boosted vortex only (initial.type = \"vortex\" in flat space), not "
-           "for initial.type = \"" +
-               scene.initial.type + "\"");
+           "measured for the boosted vortex only (initial.type = \"vortex\", dimension 2 or 3, "
+           "flat space); this scene has initial.type = \"" +
+               scene.initial.type + "\", dimension " + std::to_string(scene.dimension) +
+               ", metric \"" + scene.metric.type + "\"");
     }
   }
   // Shared by the plateau and front checks: a measured field and an interval [min, max].

@@ -1,7 +1,9 @@
 // The Courant limit (time_step.hpp). Relative to the flow, a uniform state moving at v has the
 // Lagrangian signal speed c_s (1 - v^2)/(1 - |v| c_s): the sound wave running against the flow,
 // from lambda- = (v - c_s)/(1 - v c_s), seen by particles that move at v. At rest it is c_s, the
-// lab speed; moving, the step grows by the Doppler factor, and the lab limit still caps it.
+// lab speed; moving, the step grows by the Doppler factor. The lab speed bounds the flow speed
+// from above (a flow step is never shorter than a lab one), receding pairs keep their own-frame
+// sound speed, and K v_sig bounds it from below where the dissipation may act.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -63,17 +65,16 @@ TEST(TimeStep, FlowCourantSpeedOfAUniformFlowIsTheDopplerShiftedSoundSpeed) {
   }
 }
 
-TEST(TimeStep, FlowCourantSpeedIsTheLabSpeedWithoutTheFlag) {
+TEST(TimeStep, FlowCourantSpeedIsNotSummedWithoutTheFlag) {
   // The lab run does not sum the flow speed at all (the option costs nothing when off).
   Simulation<Line> sim = uniform_line(32, 0.5, 1.0, 0.0, CourantSpeed::Lab);
   const Derivatives<1>& rates = sim.evaluate_rates();
   for (std::size_t a = 0; a < sim.particles().n_real; ++a) EXPECT_EQ(rates.vsig_courant[a], 0.0);
 }
 
-TEST(TimeStep, ApproachingPairsCloseAtTheirRelativeSpeedButTheLabLimitCaps) {
-  // Two halves colliding at +-0.8: at the interface b's wave reaches a at lambda+_b - v_a, well
-  // above the lab speed (the closing speed of a collision exceeds c); courant_dt keeps the lab
-  // limit there, so the colliding particles set the same step either way.
+// Two halves of a periodic line moving at +-speed (left half +speed: they collide at x = 1/2
+// and recede at x = 0 for speed > 0, the reverse for speed < 0).
+Simulation<Line> two_halves(double speed, double k) {
   SolverParams params;
   params.eta = 1.0;
   params.courant_speed = CourantSpeed::Flow;
@@ -82,19 +83,26 @@ TEST(TimeStep, ApproachingPairsCloseAtTheirRelativeSpeedButTheLabLimitCaps) {
   ParticleSet<1> p;
   p.resize(static_cast<std::size_t>(n), false, true);
   for (int i = 0; i < n; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const double v = i < n / 2 ? 0.8 : -0.8;
-    p.x[k][0] = (i + 0.5) / n;
-    p.v[k][0] = v;
-    p.nu[k] = 1.0 / n;
-    p.N[k] = 1.0;
-    p.h[k] = 1.0 / n;
-    p.gamma[k] = 1.0 / std::sqrt(1.0 - v * v);
-    p.P[k] = 1.0;
-    p.id[k] = i;
-    p.K[k] = 0.0;
+    const auto j = static_cast<std::size_t>(i);
+    const double v = i < n / 2 ? speed : -speed;
+    p.x[j][0] = (i + 0.5) / n;
+    p.v[j][0] = v;
+    p.nu[j] = 1.0 / n;
+    p.N[j] = 1.0;
+    p.h[j] = 1.0 / n;
+    p.gamma[j] = 1.0 / std::sqrt(1.0 - v * v);
+    p.P[j] = 1.0;
+    p.id[j] = i;
+    p.K[j] = k;
   }
-  Simulation<Line> sim(IdealGasEos{4.0 / 3.0}, params, std::move(p));
+  return Simulation<Line>(IdealGasEos{4.0 / 3.0}, params, std::move(p));
+}
+
+TEST(TimeStep, ApproachingPairsCloseAtTheirRelativeSpeedButTheLabLimitCaps) {
+  // At the collision b's wave reaches a at lambda+_b - v_a, well above the lab speed (the
+  // closing speed of a collision exceeds c); courant_dt keeps the lab limit there, so the
+  // colliding particles set the same step either way.
+  Simulation<Line> sim = two_halves(0.8, 0.0);
   const Derivatives<1>& rates = sim.evaluate_rates();
   const ParticleSet<1>& s = sim.particles();
   double largest = 0.0;
@@ -104,6 +112,63 @@ TEST(TimeStep, ApproachingPairsCloseAtTheirRelativeSpeedButTheLabLimitCaps) {
   EXPECT_NEAR(largest, lambda_plus + 0.8, 1e-12);
   EXPECT_EQ(courant_dt(s, rates, 0.6, 1, CourantSpeed::Flow),
             courant_dt(s, rates, 0.6, 1, CourantSpeed::Lab));
+}
+
+TEST(TimeStep, RecedingPairsKeepTheirOwnFrameSoundSpeed) {
+  // Cold gas expanding as v = 1.6 (x - 1/2): neighbours recede at 1.6/64 = 0.025, seven times
+  // its sound speed, so every gap opens faster than any wave crosses it; the pairs still interact
+  // through the kernel, and each particle keeps about its own Doppler-shifted sound speed (the
+  // closing speed alone would be 0 here, and the step unbounded).
+  SolverParams params;
+  params.eta = 1.0;
+  params.courant_speed = CourantSpeed::Flow;
+  params.domain.axis[0] = {0.0, 1.0, BoundaryKind::Open, BoundaryKind::Open};
+  const int n = 64;
+  ParticleSet<1> p;
+  p.resize(static_cast<std::size_t>(n), false, true);
+  for (int i = 0; i < n; ++i) {
+    const auto j = static_cast<std::size_t>(i);
+    p.x[j][0] = (i + 0.5) / n;
+    p.v[j][0] = 1.6 * (p.x[j][0] - 0.5);
+    p.nu[j] = 1.0 / n;
+    p.N[j] = 1.0;
+    p.h[j] = 1.0 / n;
+    p.gamma[j] = 1.0 / std::sqrt(1.0 - p.v[j][0] * p.v[j][0]);
+    p.P[j] = 1e-5;
+    p.id[j] = i;
+    p.K[j] = 0.0;
+  }
+  Simulation<Line> sim(IdealGasEos{4.0 / 3.0}, params, std::move(p));
+  const Derivatives<1>& rates = sim.evaluate_rates();
+  const ParticleSet<1>& s = sim.particles();
+  int checked = 0;
+  for (std::size_t a = 0; a < s.n_real; ++a) {
+    if (std::abs(s.x[a][0] - 0.5) > 0.4) continue;  // away from the open ends
+    ++checked;
+    const double cs = s.cs[a];
+    ASSERT_LT(cs, 0.025 / 5.0);
+    const double v = std::abs(s.v[a][0]);
+    const double own = cs * (1.0 - v * v) / (1.0 - v * cs);
+    EXPECT_GT(rates.vsig_courant[a], 0.9 * own) << "particle " << a;
+    EXPECT_LT(rates.vsig_courant[a], 1.1 * own) << "particle " << a;
+  }
+  EXPECT_GT(checked, 40);
+}
+
+TEST(TimeStep, DissipationBoundsTheFlowSpeedFromBelow) {
+  // Uniform flow with K = 0.5 everywhere: the diffusion speed K v_sig,ab (v_sig,ab the lab
+  // speed (|v| + c_s)/(1 + |v| c_s)) exceeds the Doppler-shifted sound speed.
+  const double v = 0.9;
+  Simulation<Line> sim = uniform_line(64, v, 1.0, 0.5, CourantSpeed::Flow);
+  const Derivatives<1>& rates = sim.evaluate_rates();
+  const ParticleSet<1>& p = sim.particles();
+  for (std::size_t a = 0; a < p.n_real; ++a) {
+    const double cs = p.cs[a];
+    const double lab = (v + cs) / (1.0 + v * cs);
+    const double own = cs * (1.0 - v * v) / (1.0 - v * cs);
+    ASSERT_GT(0.5 * lab, own);
+    EXPECT_NEAR(rates.vsig_courant[a], 0.5 * lab, 1e-12) << "particle " << a;
+  }
 }
 
 }  // namespace

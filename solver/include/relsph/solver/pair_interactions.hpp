@@ -161,10 +161,20 @@ inline void force_pair(const ParticleSet<Physics::D>& p, const ForceFactors<Phys
   sum.vsig_min = std::min(sum.vsig_min, vsig);
   if (f.flow_courant) {
     // The speed at which a signal closes the gap between a and b, relative to their own motion:
-
-    // flow this is c_s (1 - v^2)/(1 - |v| c_s) along it, the wave running against the flow: the
-    // Lagrangian particles see the waves Doppler-shifted.
-    sum.vsig_courant = std::max({sum.vsig_courant, lp_b - va_par, vb_par - lm_a});
+    // the faster of their waves towards each other in their own frames, lambda+_b - v_b.e and
+    // v_a.e - lambda-_a, plus the speed at which they approach (a receding pair keeps the first:
+    // its pressure coupling remains). In a uniform flow c_s (1 - v^2)/(1 - |v| c_s), the wave
+    // running against the flow: Lagrangian particles see the waves Doppler-shifted. Where the
+    // dissipation may act, K v_sig,ab / h is its diffusion rate, so K v_sig,ab bounds the speed
+    // from below (K before the reconstruction limiter, for receding pairs too: a later stage may
+    // turn them round).
+    double closing = std::max(lp_b - vb_par, va_par - lm_a) + std::max(0.0, vb_par - va_par);
+    if constexpr (Diss::enabled) {
+      double k = diss.K;
+      if constexpr (Diss::evolves) k = 0.5 * (p.K[a.index] + p.K[b]);
+      closing = std::max(closing, k * vsig);
+    }
+    sum.vsig_courant = std::max(sum.vsig_courant, closing);
   }
 
   if constexpr (Diss::enabled) {
@@ -176,9 +186,6 @@ inline void force_pair(const ParticleSet<Physics::D>& p, const ForceFactors<Phys
                                     directional_slope<D>(f.slopes[a.index], e),
                                     directional_slope<D>(f.slopes[b], e), rr);
     }
-    // The dissipative terms diffuse S and eps at the rate K_ab v_sig,ab / h: that speed bounds
-    // the step too.
-    if (f.flow_courant) sum.vsig_courant = std::max(sum.vsig_courant, k_ab * vsig);
     const double coeff = k_ab * vsig / (0.5 * (p.N[a.index] + p.N[b]));
     const double dw_bar = 0.5 * (dwa + dwb);
     const bool approaching = va_par - vb_par < 0.0;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -214,11 +215,11 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
         spin_centre[d] = scene.initial.centre[static_cast<std::size_t>(d)];
         spin_velocity[d] = scene.initial.boost[static_cast<std::size_t>(d)];
       }
-      const auto spin = [&] {
-        return angular_momentum_about<D>(sim.particles(), params.domain, spin_centre, spin_velocity,
-                                         sim.time());
-      };
-      const Eigen::Vector3d j0 = spins ? spin() : Eigen::Vector3d::Zero();
+      std::optional<AngularMomentumMeter<D>> spin;
+      if (spins)
+        spin.emplace(sim.particles(), params.domain, spin_centre, spin_velocity, sim.time());
+      const Eigen::Vector3d j0 =
+          spin ? spin->measure(sim.particles(), sim.time()) : Eigen::Vector3d::Zero();
       std::size_t next_snapshot = 0;
       const auto start = std::chrono::steady_clock::now();
       const double t_end = scene.t_end;
@@ -265,7 +266,11 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
       r.drift_momentum = (t1.momentum - t0.momentum).norm() /
                          (std::abs(t0.energy) > 0.0 ? std::abs(t0.energy) : 1.0);
       r.drift_energy = relative_drift(t1.energy, t0.energy, std::abs(t0.energy));
-      if (spins) r.drift_angular_momentum = (spin() - j0).norm() / j0.norm();
+      if (spin) {
+        // Relative to J(0); absolute where J(0) = 0 (a vortex of zero strength).
+        const double dj = (spin->measure(sim.particles(), sim.time()) - j0).norm();
+        r.drift_angular_momentum = j0.norm() > 0.0 ? dj / j0.norm() : dj;
+      }
       r.counters = sim.counters();
       r.final_state = tabulate(sim.particles());
       r.summary = {

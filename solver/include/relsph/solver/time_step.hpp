@@ -4,8 +4,9 @@
 //                    pair signal speed of a (R10; not below its sound speed), about c in a
 //                    relativistic flow. CourantSpeed::Flow: the largest speed at which a signal
 //                    closes the gap between a and a neighbour relative to their own motion, or
-//                    K_ab v_sig,ab where the dissipation acts (pair_interactions.hpp), but
-//                    not above the Lab speed; in a uniform flow c_s (1 - v^2)/(1 - |v| c_s),
+//                    K_ab v_sig,ab where the dissipation may act (pair_interactions.hpp), but
+//                    not above the Lab speed (so a flow step is never shorter than a lab one)
+//                    nor below c_s/gamma^2; in a uniform flow c_s (1 - v^2)/(1 - |v| c_s),
 //                    since Lagrangian particles see the waves Doppler-shifted. (Approaching
 //                    pairs can close at up to 2c; the Lab limit has been stable there.)
 //   admissible_dt:   the largest dt for which a forward-Euler step keeps at least half of each
@@ -36,7 +37,10 @@ double courant_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv, double c
   for (std::size_t i = 0; i < p.n_real; ++i) {
     if (p.frozen[i]) continue;
     const double lab = std::max({deriv.vsig_max[i], p.cs[i], 1e-12});
-    const double speed = flow ? std::max(std::min(deriv.vsig_courant[i], lab), 1e-12) : lab;
+    // Flow: not below c_s / gamma^2, under the particle's own Doppler-shifted sound speed
+    // c_s (1 - v^2)/(1 - |v| c_s) (a particle without neighbours moves as a uniform flow would).
+    const double own = p.cs[i] / (p.gamma[i] * p.gamma[i]);
+    const double speed = flow ? std::max({std::min(deriv.vsig_courant[i], lab), own, 1e-12}) : lab;
     dt = std::min(dt, cfl * p.h[i] / speed);
   }
   return dt;
