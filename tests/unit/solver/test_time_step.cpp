@@ -16,27 +16,35 @@ namespace {
 
 using Line = Physics<1, CubicSpline, IdealGasEos, SwitchedDissipation, true>;
 
-// A periodic lattice of n equal particles on [0, 1), uniform pressure, velocity v, K.
-Simulation<Line> uniform_line(int n, double v, double pressure, double k, CourantSpeed courant) {
+// A lattice of n equal particles on [0, 1) with velocity v(x), uniform pressure and K.
+template <class Velocity>
+Simulation<Line> line(int n, Velocity v_of, double pressure, double k, CourantSpeed courant,
+                      BoundaryKind ends = BoundaryKind::Periodic) {
   SolverParams params;
   params.eta = 1.0;
   params.courant_speed = courant;
-  params.domain.axis[0] = {0.0, 1.0, BoundaryKind::Periodic, BoundaryKind::Periodic};
+  params.domain.axis[0] = {0.0, 1.0, ends, ends};
   ParticleSet<1> p;
   p.resize(static_cast<std::size_t>(n), false, true);
   for (int i = 0; i < n; ++i) {
-    const auto k_i = static_cast<std::size_t>(i);
-    p.x[k_i][0] = (i + 0.5) / n;
-    p.v[k_i][0] = v;
-    p.nu[k_i] = 1.0 / n;
-    p.N[k_i] = 1.0;
-    p.h[k_i] = 1.0 / n;
-    p.gamma[k_i] = 1.0 / std::sqrt(1.0 - v * v);
-    p.P[k_i] = pressure;
-    p.id[k_i] = i;
-    p.K[k_i] = k;
+    const auto j = static_cast<std::size_t>(i);
+    p.x[j][0] = (i + 0.5) / n;
+    const double v = v_of(p.x[j][0]);
+    p.v[j][0] = v;
+    p.nu[j] = 1.0 / n;
+    p.N[j] = 1.0;
+    p.h[j] = 1.0 / n;
+    p.gamma[j] = 1.0 / std::sqrt(1.0 - v * v);
+    p.P[j] = pressure;
+    p.id[j] = i;
+    p.K[j] = k;
   }
   return Simulation<Line>(IdealGasEos{4.0 / 3.0}, params, std::move(p));
+}
+
+Simulation<Line> uniform_line(int n, double v, double pressure, double k, CourantSpeed courant) {
+  return line(
+      n, [v](double) { return v; }, pressure, k, courant);
 }
 
 TEST(TimeStep, FlowCourantSpeedOfAUniformFlowIsTheDopplerShiftedSoundSpeed) {
@@ -75,27 +83,8 @@ TEST(TimeStep, FlowCourantSpeedIsNotSummedWithoutTheFlag) {
 // Two halves of a periodic line moving at +-speed (left half +speed: they collide at x = 1/2
 // and recede at x = 0 for speed > 0, the reverse for speed < 0).
 Simulation<Line> two_halves(double speed, double k) {
-  SolverParams params;
-  params.eta = 1.0;
-  params.courant_speed = CourantSpeed::Flow;
-  params.domain.axis[0] = {0.0, 1.0, BoundaryKind::Periodic, BoundaryKind::Periodic};
-  const int n = 64;
-  ParticleSet<1> p;
-  p.resize(static_cast<std::size_t>(n), false, true);
-  for (int i = 0; i < n; ++i) {
-    const auto j = static_cast<std::size_t>(i);
-    const double v = i < n / 2 ? speed : -speed;
-    p.x[j][0] = (i + 0.5) / n;
-    p.v[j][0] = v;
-    p.nu[j] = 1.0 / n;
-    p.N[j] = 1.0;
-    p.h[j] = 1.0 / n;
-    p.gamma[j] = 1.0 / std::sqrt(1.0 - v * v);
-    p.P[j] = 1.0;
-    p.id[j] = i;
-    p.K[j] = k;
-  }
-  return Simulation<Line>(IdealGasEos{4.0 / 3.0}, params, std::move(p));
+  return line(
+      64, [speed](double x) { return x < 0.5 ? speed : -speed; }, 1.0, k, CourantSpeed::Flow);
 }
 
 TEST(TimeStep, ApproachingPairsCloseAtTheirRelativeSpeedButTheLabLimitCaps) {
@@ -119,26 +108,9 @@ TEST(TimeStep, RecedingPairsKeepTheirOwnFrameSoundSpeed) {
   // its sound speed, so every gap opens faster than any wave crosses it; the pairs still interact
   // through the kernel, and each particle keeps about its own Doppler-shifted sound speed (the
   // closing speed alone would be 0 here, and the step unbounded).
-  SolverParams params;
-  params.eta = 1.0;
-  params.courant_speed = CourantSpeed::Flow;
-  params.domain.axis[0] = {0.0, 1.0, BoundaryKind::Open, BoundaryKind::Open};
-  const int n = 64;
-  ParticleSet<1> p;
-  p.resize(static_cast<std::size_t>(n), false, true);
-  for (int i = 0; i < n; ++i) {
-    const auto j = static_cast<std::size_t>(i);
-    p.x[j][0] = (i + 0.5) / n;
-    p.v[j][0] = 1.6 * (p.x[j][0] - 0.5);
-    p.nu[j] = 1.0 / n;
-    p.N[j] = 1.0;
-    p.h[j] = 1.0 / n;
-    p.gamma[j] = 1.0 / std::sqrt(1.0 - p.v[j][0] * p.v[j][0]);
-    p.P[j] = 1e-5;
-    p.id[j] = i;
-    p.K[j] = 0.0;
-  }
-  Simulation<Line> sim(IdealGasEos{4.0 / 3.0}, params, std::move(p));
+  Simulation<Line> sim = line(
+      64, [](double x) { return 1.6 * (x - 0.5); }, 1e-5, 0.0, CourantSpeed::Flow,
+      BoundaryKind::Open);
   const Derivatives<1>& rates = sim.evaluate_rates();
   const ParticleSet<1>& s = sim.particles();
   int checked = 0;
