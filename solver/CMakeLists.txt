@@ -10,7 +10,10 @@ add_library(relsph_solver
   src/metric_profiles.cpp
   src/placement_multi_d.cpp
   src/output.cpp
-  src/scene.cpp)
+  src/scene.cpp
+  src/scene_metric.cpp
+  src/scene_schema.cpp
+  src/scene_toml.cpp)
 add_library(relsph::solver ALIAS relsph_solver)
 target_include_directories(relsph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(relsph_solver

@@ -1,6 +1,10 @@
 # relsph_verification: references from scenes, error norms, the multi-resolution harness.
 add_library(relsph_verification
   src/harness.cpp
+  src/harness_evaluate.cpp
+  src/harness_jobs.cpp
+  src/harness_scaling.cpp
+  src/harness_scenes.cpp
   src/norms.cpp
   src/profiles.cpp
   src/metric_reference.cpp

@@ -113,15 +113,18 @@ class DissipationSwitch {
  public:
   static constexpr int D = Physics::D;
 
-  void reset(std::size_t n_real) {
+  /// The history of n_real particles; the entropy trigger's (n, u, P) only where it is on.
+  void reset(std::size_t n_real, bool entropy_trigger) {
     div_prev_.assign(n_real, 0.0);
     vsig_min_.assign(n_real, 0.0);
-    n_prev_.assign(n_real, 0.0);
-    u_prev_.assign(n_real, 0.0);
-    p_prev_.assign(n_real, 0.0);
+    const std::size_t entropy = entropy_trigger ? n_real : 0;
+    n_prev_.assign(entropy, 0.0);
+    u_prev_.assign(entropy, 0.0);
+    p_prev_.assign(entropy, 0.0);
   }
   /// Calls f on each per-particle field that follows the real particles when they are
-  /// re-ordered.
+  /// re-ordered (an empty field, the entropy trigger's when it is off, is left alone by the
+  /// caller: ParticleOrder permutes only fields of the real particles' size).
   template <class F>
   void for_each_field(F&& f) {
     for (std::vector<double>* field : {&div_prev_, &vsig_min_, &n_prev_, &u_prev_, &p_prev_})

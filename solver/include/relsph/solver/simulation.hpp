@@ -2,15 +2,14 @@
 // The SR-SPH time evolution: one Simulation per compile-time Physics configuration. Each stage
 // (SPEC.md §2):
 //   ghosts (ghosts.hpp) -> neighbour build -> density and h (density.hpp) -> recovery
-//   (recovery.hpp) -> symmetric neighbours -> [first stage, switch: K (dissipation_switch.hpp)]
-//   -> forces (forces.hpp)
+//   (primitive_pass.hpp) -> symmetric neighbours -> [first stage, switch: K
+//   (dissipation_switch.hpp)] -> forces (forces.hpp)
 // and the stages are combined by an SSP Runge–Kutta scheme (integrator.hpp) with the step size
 // limits of time_step.hpp.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <numeric>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -27,10 +26,11 @@
 #include "relsph/solver/metric.hpp"
 #include "relsph/solver/metric_terms.hpp"
 #include "relsph/solver/neighbours.hpp"
+#include "relsph/solver/particle_order.hpp"
 #include "relsph/solver/particles.hpp"
 #include "relsph/solver/physics.hpp"
+#include "relsph/solver/primitive_pass.hpp"
 #include "relsph/solver/recovery.hpp"
-#include "relsph/solver/space_filling.hpp"
 #include "relsph/solver/time_step.hpp"
 
 namespace relsph::solver {
@@ -249,99 +249,16 @@ class Simulation {
                                               p_.N.begin() + static_cast<long>(p_.n_real));
     prepare_density();
     update_metric(t_);
-    for (std::size_t i = 0; i < p_.n_real; ++i) {
-      // Flat: gamma from the placement, n = N / gamma. Curved: N* = sqrt(-g) Theta n with
-      // Theta = u^t from the coordinate velocity, and gamma holds the Eulerian W = alpha Theta.
-      double gamma = p_.gamma[i];
-      double density_factor = gamma;  // N / n
-      if constexpr (curved) {
-        const LocalMetric<D>& m = metric_points_[i];
-        const double theta = coordinate_lorentz_factor<D>(m, p_.v[i]);
-        if (!std::isfinite(theta)) {
-          std::ostringstream msg;
-          msg << "initial velocity " << p_.v[i].transpose() << " of particle " << p_.id[i]
-              << " at x = " << p_.x[i].transpose() << " is not timelike in the " << Metric::name
-              << " metric";
-          throw InputError(msg.str());
-        }
-        gamma = m.alpha * theta;
-        density_factor = m.sqrt_minus_g() * theta;
-        p_.gamma[i] = gamma;
-      }
-      const double n = p_.N[i] / density_factor;
-      const double n_thermal =
-          params_.thermal_from_profile ? profile_density[i] / density_factor : n;
-      const double u = eos_.internal_energy_from_pressure(n_thermal, p_.P[i]);
-      p_.P[i] = eos_.pressure(n, u);
-      const double y = eos_.enthalpy_excess(n, u);
-      const double w = 1.0 + y;
-      p_.n[i] = n;
-      p_.u[i] = u;
-      p_.y[i] = y;
-      p_.cs[i] = std::sqrt(eos_.sound_speed_squared(n, u));
-      if constexpr (curved) {
-        const double theta = gamma / metric_points_[i].alpha;
-        p_.S[i] = canonical_momentum<D>(metric_points_[i], p_.v[i], theta, w);
-        p_.eps[i] = p_.S[i].dot(p_.v[i]) + (1.0 + u) / theta;  // SPEC.md §3
-      } else {
-        p_.S[i] = gamma * w * p_.v[i];
-        p_.eps[i] = gamma * w - p_.P[i] / p_.N[i];
-      }
-      if (!std::isfinite(p_.eps[i]) || !(p_.P[i] >= 0.0)) {
-        std::ostringstream msg;
-        msg << "unphysical initial state of particle " << p_.id[i]
-            << " at x = " << p_.x[i].transpose() << ": N = " << p_.N[i] << ", P = " << p_.P[i]
-            << ", gamma = " << gamma;
-        throw InputError(msg.str());
-      }
-    }
-    if constexpr (with_K) switch_.reset(p_.n_real);
+    conserved_from_primitives<Physics>(eos_, p_, metric_points_,
+                                       params_.thermal_from_profile ? &profile_density : nullptr);
+    if constexpr (with_K) switch_.reset(p_.n_real, params_.dissipation.entropy_trigger);
   }
 
-  // In 1-D the real particles stay stored in increasing x, so that output and norms see them in
-  // order. In 2-D/3-D they are re-ordered along a Morton curve every kMortonInterval steps, so
-  // that neighbours are near in memory. Reordering goes through the field registry with member
-  // buffers and an in-place sort, so it allocates nothing after warm-up.
-  static constexpr long kMortonInterval = 8;
   void sort_real_particles() {
-    const std::size_t nr = p_.n_real;
-    if constexpr (D > 1) {
-      if (steps_ % kMortonInterval != 0 || steps_ == sorted_at_) return;
-      sorted_at_ = steps_;
-      ++counters_.resorts;
-      morton_order(p_.x, nr, perm_, morton_keys_);
-    } else {
-      bool sorted = true;
-      for (std::size_t i = 1; i < nr && sorted; ++i) sorted = p_.x[i - 1][0] <= p_.x[i][0];
-      if (sorted) return;
-      ++counters_.resorts;
-      perm_.resize(nr);
-      std::iota(perm_.begin(), perm_.end(), std::size_t{0});
-      std::sort(perm_.begin(), perm_.end(), [&](std::size_t a, std::size_t b) {
-        return p_.x[a][0] < p_.x[b][0] || (p_.x[a][0] == p_.x[b][0] && a < b);
-      });
-    }
-    const auto apply = [&](auto& field, auto& scratch) {
-      if (field.size() < nr) return;
-      scratch.assign(field.begin(), field.begin() + static_cast<long>(nr));
-      for (std::size_t i = 0; i < nr; ++i) field[i] = scratch[perm_[i]];
-    };
-    p_.for_each_field([&](const FieldInfo& info, auto& field) {
-      if (!info.permuted) return;
-      using T = typename std::decay_t<decltype(field)>::value_type;
-      if constexpr (std::is_same_v<T, V>) {
-        apply(field, scratch_vec_);
-      } else if constexpr (std::is_same_v<T, double>) {
-        apply(field, scratch_real_);
-      } else if constexpr (std::is_same_v<T, std::int64_t>) {
-        apply(field, scratch_id_);
-      } else {
-        apply(field, scratch_flag_);
-      }
+    const bool reordered = order_.sort(p_, steps_, [&](const auto& permute) {
+      if constexpr (with_K) switch_.for_each_field(permute);
     });
-    if constexpr (with_K) {
-      switch_.for_each_field([&](std::vector<double>& field) { apply(field, scratch_real_); });
-    }
+    if (reordered) ++counters_.resorts;
   }
 
   Reach reach() const {
@@ -423,71 +340,11 @@ class Simulation {
   }
 
   void recover_primitives() {
-    const std::size_t nr = p_.n_real;
-    long failed = -1;
-    long iterations = 0;
-    long floors = 0;
-    long count = 0;
-#pragma omp parallel for schedule(static) num_threads(params_.threads) \
-    reduction(+ : iterations, floors, count)
-    for (std::size_t i = 0; i < nr; ++i) {
-      if (p_.frozen[i]) continue;
-      double N = p_.N[i];
-      double S2 = 0.0;
-      double eps = p_.eps[i];
-      if constexpr (curved) {
-        // The flat recovery on the Eulerian variables (metric_terms.hpp).
-        const LocalMetric<D>& m = metric_points_[i];
-        N /= m.sqrt_gamma;
-        S2 = spatial_norm2_upper<D>(m, p_.S[i]);
-        eps = eulerian_energy<D>(m, p_.S[i], eps);
-      } else {
-        S2 = p_.S[i].squaredNorm();
-      }
-      const Primitive q = recover(eos_, N, S2, eps, p_.y[i]);
-      iterations += q.iterations;
-      ++count;
-      if (q.status == RecoveryStatus::Failed) {
-#pragma omp critical
-        failed = static_cast<long>(i);
-        continue;
-      }
-      if (q.status == RecoveryStatus::ColdFloor) ++floors;
-      p_.y[i] = q.y;
-      p_.gamma[i] = q.gamma;
-      p_.n[i] = q.n;
-      p_.P[i] = q.P;
-      p_.u[i] = q.u;
-      p_.cs[i] = std::sqrt(eos_.sound_speed_squared(q.n, q.u));
-      if constexpr (curved) {
-        p_.v[i] = coordinate_velocity<D>(metric_points_[i], p_.S[i], q.gamma, 1.0 + q.y);
-      } else {
-        p_.v[i] = p_.S[i] / (q.gamma * (1.0 + q.y));
-      }
-    }
-    counters_.recovery_iterations += iterations;
-    counters_.cold_floor += floors;
-    counters_.recoveries += count;
-    if (failed >= 0) {
-      const auto i = static_cast<std::size_t>(failed);
-      std::ostringstream msg;
-      msg.precision(17);
-      msg << "conservative-to-primitive recovery failed for particle " << p_.id[i]
-          << " at x = " << p_.x[i].transpose() << " (t = " << t_ << ", step " << steps_
-          << "): N = " << p_.N[i] << ", S = " << p_.S[i].transpose() << ", eps = " << p_.eps[i];
-      if constexpr (curved) {
-        const LocalMetric<D>& m = metric_points_[i];
-        msg << "; the Eulerian energy (eps + beta.S)/alpha = "
-            << eulerian_energy<D>(m, p_.S[i], p_.eps[i])
-            << " is below the cold limit sqrt(1 + gamma^ij S_i S_j) = "
-            << std::sqrt(1.0 + spatial_norm2_upper<D>(m, p_.S[i])) << " (" << Metric::name
-            << " metric)";
-      } else {
-        msg << "; eps is below the cold limit sqrt(1 + S^2) = "
-            << std::sqrt(1.0 + p_.S[i].squaredNorm());
-      }
-      throw NumericalError(msg.str());
-    }
+    const RecoveryTally tally =
+        solver::recover_primitives<Physics>(eos_, p_, metric_points_, params_.threads, t_, steps_);
+    counters_.recovery_iterations += tally.iterations;
+    counters_.cold_floor += tally.cold_floor;
+    counters_.recoveries += tally.recoveries;
     GhostBuilder<D>::copy_from_sources(p_, GhostCopy::State);
   }
 
@@ -587,13 +444,7 @@ class Simulation {
   std::vector<double> e0_;
   std::vector<double> radius_;
   std::vector<typename Neighbours<D>::Candidates> ranges_;
-  std::vector<std::size_t> perm_;
-  std::vector<std::uint64_t> morton_keys_;
-  long sorted_at_ = -1;
-  std::vector<V> scratch_vec_;
-  std::vector<double> scratch_real_;
-  std::vector<std::int64_t> scratch_id_;
-  std::vector<std::uint8_t> scratch_flag_;
+  ParticleOrder<D> order_;
   double t_ = 0.0;
   double dt_prev_ = 0.0;
   long steps_ = 0;

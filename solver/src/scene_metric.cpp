@@ -1,0 +1,112 @@
+// [metric] of a scene: the metric type and its parameters (scene_internal.hpp).
+#include <cmath>
+#include <map>
+
+#include "scene_internal.hpp"
+
+namespace relsph::solver {
+
+namespace scene_detail {
+
+// [metric]: each metric type takes its own keys; keys of another metric (or any metric key in a
+// flat scene) are errors.
+void read_metric(Scene& s, const Reader& r) {
+  MetricParams& m = s.metric;
+  m.type = r.choice("metric.type", "minkowski",
+                    {"minkowski", "gauge_wave", "static_lapse", "kerr_schild"});
+  for (const std::string type : {"minkowski", "gauge_wave", "static_lapse", "kerr_schild"}) {
+    if (type == m.type) continue;
+    for (const auto& k : metric_parameter_names(type)) {
+      const std::string path = "metric." + k;
+      require(!r.find(path), r, path,
+              "belongs to metric.type = '" + type + "', not '" + m.type + "'");
+    }
+  }
+  m.amplitude = r.number("metric.amplitude", m.amplitude);
+  m.wavelength = r.number("metric.wavelength", m.wavelength);
+  m.lapse_amplitude = r.number("metric.lapse_amplitude", m.lapse_amplitude);
+  m.radial_amplitude = r.number("metric.radial_amplitude", m.radial_amplitude);
+  m.mass = r.number("metric.mass", m.mass);
+  m.spin = r.number("metric.spin", m.spin);
+  require(std::abs(m.amplitude) < 1.0, r, "metric.amplitude",
+          "|A| must be < 1 (H = 1 - A sin > 0)");
+  require(m.wavelength > 0.0 && std::isfinite(m.wavelength), r, "metric.wavelength",
+          "must be finite and > 0");
+  require(std::abs(m.lapse_amplitude) < 1.0, r, "metric.lapse_amplitude",
+          "|a| must be < 1 (alpha > 0)");
+  require(std::abs(m.radial_amplitude) < 1.0, r, "metric.radial_amplitude",
+          "|b| must be < 1 (B > 0)");
+  require(m.mass > 0.0 && std::isfinite(m.mass), r, "metric.mass", "must be finite and > 0");
+  require(std::abs(m.spin) <= m.mass, r, "metric.spin", "|a| must not exceed the mass M");
+  require(m.type != "kerr_schild" || s.dimension > 1 || m.spin == 0.0, r, "metric.spin",
+          "a 1-D run on the x axis needs spin 0 (frame dragging moves it off the axis)");
+  const InitialState& in = s.initial;
+  require(in.type != "stationary" || m.type == "static_lapse", r, "initial.type",
+          "'stationary' is the equilibrium of metric.type = 'static_lapse'");
+  if (m.type == "gauge_wave") {
+    require(s.dimension == 1, r, "metric.type", "the gauge wave is set up for 1-D runs so far");
+    require(in.type == "sine" || in.type == "riemann", r, "initial.type",
+            "under the gauge wave, initial states are flat-space advection profiles ('sine'; "
+            "amplitude 0 for a "
+            "uniform gas) or a periodic Riemann problem ('riemann')");
+    const Axis& x = s.domain.x();
+    const double periods = x.length() / m.wavelength;
+    require(x.periodic() && std::abs(periods - std::round(periods)) < 1e-12, r, "metric.wavelength",
+            "must divide the periodic x extent (the metric must be periodic too)");
+    if (in.type == "riemann") {
+      // The t = 0 slice has Minkowski time T = (A d/4 pi)(1 - cos 2 pi x/d) >= 0: zero where x is a
+      // multiple of d. Interfaces there start on the Minkowski slice T = 0, so the initial data are
+      // the two states themselves (the fans have not reached the slice anywhere else).
+      const auto on_slice_zero = [&](double xv) {
+        const double q = xv / m.wavelength;
+        return std::abs(q - std::round(q)) < 1e-12;
+      };
+      require(on_slice_zero(x.min), r, "domain.xmin",
+              "must be a multiple of metric.wavelength (an interface of the periodic Riemann "
+              "problem, at T = 0)");
+      require(on_slice_zero(in.x0), r, "initial.x0",
+              "must be a multiple of metric.wavelength (T = 0 on the initial slice there)");
+      require(in.smoothing == 0.0, r, "initial.smoothing", "must be 0 under the gauge wave");
+    }
+  }
+  if (m.type == "static_lapse") {
+    require(s.dimension == 1, r, "metric.type", "the static lapse is set up for 1-D runs so far");
+    require(in.type == "stationary", r, "initial.type",
+            "under the static lapse, the initial state is 'stationary'");
+    const Axis& x = s.domain.x();
+    require(x.periodic() && std::abs(x.length() - std::round(x.length())) < 1e-12, r, "domain.xmax",
+            "the static lapse has period 1: the x extent must be periodic and a whole number of "
+            "periods");
+  }
+  if (in.type == "stationary") {
+    require(s.eos == "ideal", r, "physics.eos",
+            "the stationary state is set up for the ideal gas only");
+  }
+}
+
+}  // namespace scene_detail
+
+const std::vector<std::string>& metric_parameter_names(const std::string& type) {
+  static const std::map<std::string, std::vector<std::string>> names{
+      {"minkowski", {}},
+      {"gauge_wave", {"amplitude", "wavelength"}},
+      {"static_lapse", {"lapse_amplitude", "radial_amplitude"}},
+      {"kerr_schild", {"mass", "spin"}}};
+  const auto it = names.find(type);
+  if (it == names.end()) throw InputError("unknown metric type '" + type + "'");
+  return it->second;
+}
+
+std::vector<std::pair<std::string, double>> metric_parameters(const MetricParams& m) {
+  const std::map<std::string, double> values{{"amplitude", m.amplitude},
+                                             {"wavelength", m.wavelength},
+                                             {"lapse_amplitude", m.lapse_amplitude},
+                                             {"radial_amplitude", m.radial_amplitude},
+                                             {"mass", m.mass},
+                                             {"spin", m.spin}};
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& key : metric_parameter_names(m.type)) out.emplace_back(key, values.at(key));
+  return out;
+}
+
+}  // namespace relsph::solver
