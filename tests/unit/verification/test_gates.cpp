@@ -29,7 +29,12 @@ fs::path scene_variant(const std::string& scene, const std::string& tag,
   fs::remove_all(dir);
   fs::create_directories(dir / "scenes");
   std::string text = read(fs::path(RELSPH_SCENE_DIR) / (scene + ".toml"));
-  for (const auto& [from, to] : edits) text = std::regex_replace(text, std::regex(from), to);
+  for (const auto& [from, to] : edits) {
+    // An edit that matches nothing would leave the variant equal to the scene and the test
+    // checking something else than it says.
+    EXPECT_TRUE(std::regex_search(text, std::regex(from))) << scene << ": no match for " << from;
+    text = std::regex_replace(text, std::regex(from), to);
+  }
   std::ofstream(dir / "scenes" / (scene + ".toml")) << text;
   return dir;
 }
@@ -147,7 +152,7 @@ TEST(Gates, BeyondTheStabilityLimitFailsAsDeclared) {
   const auto variant = [](const std::string& cfl, const std::string& tag) {
     return scene_variant(
         "shocktube_mild", tag,
-        {{"cfl = 0\\.6", "cfl = " + cfl},
+        {{"cfl = [0-9.]+", "cfl = " + cfl},
          {"quick = \\[200, 400, 800\\]", "quick = [400]\nexpect_failure = \"rejected_steps\""},
          {"\\[verify\\.min_order\\]",
           "[verify.max_counters]\nrejected_steps = 0\n\n[verify.min_order]"}});

@@ -217,7 +217,8 @@ TEST(Shard, MergesThatMustBeRefused) {
   // A scene file changed since the shards ran.
   const fs::path scene = d / "scenes" / "sine_advection.toml";
   const std::string original = read(scene);
-  std::ofstream(scene) << std::regex_replace(original, std::regex("cfl = 0.6"), "cfl = 0.5");
+  ASSERT_TRUE(std::regex_search(original, std::regex("cfl = [0-9.]+")));
+  std::ofstream(scene) << std::regex_replace(original, std::regex("cfl = [0-9.]+"), "cfl = 0.5");
   expect_refused(merge_options(d, {"s1", "s2"}, "out"),
                  {scene.string(), "differs from the scene file the shards ran"});
   std::ofstream(scene) << original;
