@@ -177,6 +177,7 @@ Scene build_scene(toml::table root, const std::string& origin,
   d.reconstruction = limiter == "van_leer" ? SlopeLimiter::VanLeer
                      : limiter == "minmod" ? SlopeLimiter::Minmod
                                            : SlopeLimiter::None;
+  d.reconstruction_mach = r.number("dissipation.reconstruction_mach", d.reconstruction_mach);
   s.K_initial = r.number("dissipation.K_initial", d.K_min);
   require(d.K >= 0.0, r, "dissipation.K", "must be >= 0");
   require(d.K_min >= 0.0 && d.K_min <= d.K_max, r, "dissipation.K_min",
@@ -188,6 +189,10 @@ Scene build_scene(toml::table root, const std::string& origin,
   require(d.entropy_rate_low > 0.0, r, "dissipation.entropy_rate_low", "must be > 0");
   require(d.entropy_rate_high > d.entropy_rate_low, r, "dissipation.entropy_rate_high",
           "must exceed dissipation.entropy_rate_low");
+  require(d.reconstruction_mach >= 0.0, r, "dissipation.reconstruction_mach", "must be >= 0");
+  require(d.reconstruction_mach == 0.0 || d.reconstruction != SlopeLimiter::None, r,
+          "dissipation.reconstruction_mach",
+          "sets a floor of the reconstruction limiter, so it needs dissipation.reconstruction");
   require(d.reconstruction == SlopeLimiter::None || s.dissipation != "none", r,
           "dissipation.reconstruction",
           "limits the dissipation, so it needs dissipation.scheme = \"constant\" or \"switch\"");

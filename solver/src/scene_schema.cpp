@@ -46,7 +46,8 @@ const Schema& scene_schema() {
                               {"entropy_rate_high", number()},
                               {"indicator", string()},
                               {"energy", string()},
-                              {"reconstruction", string()}});
+                              {"reconstruction", string()},
+                              {"reconstruction_mach", number()}});
     s["time"] = table({{"integrator", string()},
                        {"courant_speed", string()},
                        {"cfl", number()},

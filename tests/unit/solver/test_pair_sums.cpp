@@ -99,7 +99,8 @@ std::vector<SlopeMatrix<D>> brute_force_slopes(const ParticleSet<D>& images) {
 template <int D>
 void compare_with_brute_force(const Domain& dom, int side, unsigned seed,
                               SlopeLimiter reconstruction = SlopeLimiter::None,
-                              CourantSpeed courant = CourantSpeed::Lab) {
+                              CourantSpeed courant = CourantSpeed::Lab,
+                              double reconstruction_mach = 0.0) {
   using Phys = Switched<D>;
   using Kernel = typename Phys::Kernel;
   using Ops = KernelOps<Kernel, D>;
@@ -108,6 +109,7 @@ void compare_with_brute_force(const Domain& dom, int side, unsigned seed,
   params.domain = dom;
   params.dissipation.energy_all_pairs = false;
   params.dissipation.reconstruction = reconstruction;
+  params.dissipation.reconstruction_mach = reconstruction_mach;
   params.courant_speed = courant;
   Simulation<Phys> sim(IdealGasEos{5.0 / 3.0}, params, random_state<D>(side, seed));
   const Derivatives<D> rates = sim.evaluate_rates();
@@ -218,6 +220,22 @@ TEST(PairSums, EqualBruteForceWithReconstructionLimitedDissipation) {
   Domain line;
   line.axis[0] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
   compare_with_brute_force<1>(line, 40, 11, SlopeLimiter::Minmod);
+}
+
+// The limiter's compression floor (dissipation.reconstruction_mach): f_ab from both particles'
+// line-of-sight velocities and sound speeds, mirror images' velocities reversed.
+TEST(PairSums, EqualBruteForceWithTheCompressionFloor) {
+  compare_with_brute_force<1>(periodic_box(1), 40, 16, SlopeLimiter::VanLeer, CourantSpeed::Lab,
+                              0.3);
+  Domain two = periodic_box(2);
+  two.axis[1] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
+  compare_with_brute_force<2>(two, 14, 17, SlopeLimiter::VanLeer, CourantSpeed::Flow, 0.3);
+  Domain three = periodic_box(3);
+  three.axis[0] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Open};
+  compare_with_brute_force<3>(three, 7, 18, SlopeLimiter::Minmod, CourantSpeed::Lab, 0.3);
+  Domain line;
+  line.axis[0] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
+  compare_with_brute_force<1>(line, 40, 19, SlopeLimiter::VanLeer, CourantSpeed::Lab, 0.3);
 }
 
 // The Courant speed relative to the flow (time.courant_speed = "flow"): the pair's closing signal

@@ -52,6 +52,28 @@ TEST(Reconstruction, FactorVanishesOnALinearProfileAndIsOneAtAJump) {
   EXPECT_EQ(reconstruction_factor(SlopeLimiter::VanLeer, 0.0, g, g, r), 1.0);
 }
 
+TEST(Reconstruction, CompressionFloorFollowsThePairMachNumber) {
+  const double mach = 0.5;
+  // Receding or at rest relative to each other: no floor (e runs from b to a, so a pair
+  // approaches when v_b.e > v_a.e).
+  EXPECT_EQ(compression_floor(0.3, 0.1, 0.2, 0.2, mach), 0.0);
+  EXPECT_EQ(compression_floor(0.3, 0.3, 0.2, 0.2, mach), 0.0);
+  // Slow approach: w/(M c_s), with the relativistic velocity difference.
+  const double w = (0.15 - 0.1) / (1.0 - 0.1 * 0.15);
+  EXPECT_DOUBLE_EQ(compression_floor(0.1, 0.15, 0.3, 0.1, mach), w / (mach * 0.2));
+  // Symmetric: (a, b) -> (b, a) reverses e, so both line-of-sight velocities change sign.
+  EXPECT_DOUBLE_EQ(compression_floor(-0.15, -0.1, 0.1, 0.3, mach),
+                   compression_floor(0.1, 0.15, 0.3, 0.1, mach));
+  // Neighbours in a flow at gamma = 22 that differ by 1e-3 in v approach at 0.33 in their own
+  // frames, not 1e-3: the floor sees the relativistic difference.
+  const double w_rel = 0.001 / (1.0 - 0.998 * 0.999);
+  EXPECT_NEAR(w_rel, 0.3336, 1e-4);
+  EXPECT_NEAR(compression_floor(0.998, 0.999, 0.9, 0.9, mach), w_rel / 0.45, 1e-12);
+  // A shock in cold gas (c_s -> 0): the full K.
+  EXPECT_EQ(compression_floor(-0.5, 0.0, 0.0, 0.0, mach), 1.0);
+  EXPECT_EQ(compression_floor(-0.5, 0.0, 0.3, 0.2, mach), 1.0);
+}
+
 // On a jittered lattice with random baryon numbers and h, S = S0 + G0 x is differentiated
 // exactly (to round-off) by the linearly exact estimate.
 template <int D>

@@ -113,6 +113,19 @@ TEST(Scene, BadValuesNameTheKeyAndValue) {
   EXPECT_NE(j.find("initial.jitter"), std::string::npos) << j;
   EXPECT_NE(j.find("0.7"), std::string::npos) << j;
   EXPECT_NE(error_of(kScene, {"time.cfl=5"}).find("time.cfl"), std::string::npos);
+  // The limiter's compression floor: >= 0, and only with a limiter to put a floor under.
+  const std::string m =
+      error_of(kScene, {"dissipation.scheme=\"switch\"", "dissipation.reconstruction=\"van_leer\"",
+                        "dissipation.reconstruction_mach=-1"});
+  EXPECT_NE(m.find("dissipation.reconstruction_mach"), std::string::npos) << m;
+  EXPECT_NE(m.find("-1"), std::string::npos) << m;
+  const std::string n =
+      error_of(kScene, {"dissipation.scheme=\"switch\"", "dissipation.reconstruction_mach=1"});
+  EXPECT_NE(n.find("needs dissipation.reconstruction"), std::string::npos) << n;
+  EXPECT_EQ(
+      error_of(kScene, {"dissipation.scheme=\"switch\"", "dissipation.reconstruction=\"van_leer\"",
+                        "dissipation.reconstruction_mach=1"}),
+      "");
 }
 
 TEST(Scene, OverridesApplyAndUnknownOverridesFail) {

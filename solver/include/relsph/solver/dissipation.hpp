@@ -41,6 +41,11 @@ struct DissipationParams {
   /// K_ab scaled by the reconstruction limiter f_ab of reconstruction.hpp (one extra gradient
   /// pass per stage where some K > 0), with this slope limiter.
   SlopeLimiter reconstruction = SlopeLimiter::None;
+  /// reconstruction: an approaching pair gets at least the fraction w/(M c_s) of K_ab, w its
+  /// relative approach speed and c_s the mean sound speed, so that a compression the particles
+  /// do not resolve (a shock, w ~ c_s) keeps its full dissipation (reconstruction.hpp,
+  /// compression_floor); 0: the limiter alone.
+  double reconstruction_mach = 0.0;
   bool noise_trigger = true;
   bool shock_trigger = true;
   /// switch: the entropy trigger of dissipation_switch.hpp, between the rates E_0 and E_1

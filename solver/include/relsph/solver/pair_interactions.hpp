@@ -182,9 +182,14 @@ inline void force_pair(const ParticleSet<Physics::D>& p, const ForceFactors<Phys
     double k_ab = diss.K;
     if constexpr (Diss::evolves) k_ab = 0.5 * (p.K[a.index] + p.K[b]);
     if (diss.reconstruction != SlopeLimiter::None && k_ab > 0.0) {
-      k_ab *= reconstruction_factor(diss.reconstruction, (p.S[a.index] - p.S[b]).dot(e),
-                                    directional_slope<D>(f.slopes[a.index], e),
-                                    directional_slope<D>(f.slopes[b], e), rr);
+      double f_ab = reconstruction_factor(diss.reconstruction, (p.S[a.index] - p.S[b]).dot(e),
+                                          directional_slope<D>(f.slopes[a.index], e),
+                                          directional_slope<D>(f.slopes[b], e), rr);
+      if (diss.reconstruction_mach > 0.0 && f_ab < 1.0) {
+        f_ab = std::max(f_ab, compression_floor(va_par, vb_par, p.cs[a.index], p.cs[b],
+                                                diss.reconstruction_mach));
+      }
+      k_ab *= f_ab;
     }
     const double coeff = k_ab * vsig / (0.5 * (p.N[a.index] + p.N[b]));
     const double dw_bar = 0.5 * (dwa + dwb);

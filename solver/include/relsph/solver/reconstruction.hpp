@@ -55,6 +55,20 @@ inline double reconstruction_factor(SlopeLimiter kind, double ds, double g_a, do
   return std::clamp(ds_rec / ds, 0.0, 1.0);
 }
 
+/// The limiter's floor for an approaching pair (reconstruction_mach = M > 0): min(1, w/(M c_s)),
+/// with w = (v_b - v_a)/(1 - v_a v_b) the relativistic difference of the line-of-sight velocities
+/// (e from b to a; w > 0 when they approach) and c_s the pair's mean sound speed. A shock, where
+/// neighbours close at a good fraction of the sound speed whatever the resolution, keeps its
+/// full K; in smooth flow w/c_s ~ h |grad v|/c_s -> 0 as the resolution grows, and at a
+/// contact the velocity is continuous, so the limiter decides there. Symmetric in (a, b).
+inline double compression_floor(double va_par, double vb_par, double cs_a, double cs_b,
+                                double mach) {
+  const double w = (vb_par - va_par) / (1.0 - va_par * vb_par);
+  if (!(w > 0.0)) return 0.0;
+  const double reference = mach * 0.5 * (cs_a + cs_b);
+  return w >= reference ? 1.0 : w / reference;
+}
+
 /// The directional slope e.G.e.
 template <int D>
 inline double directional_slope(const SlopeMatrix<D>& g, const Vec<D>& e) {
