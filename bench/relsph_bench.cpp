@@ -5,8 +5,14 @@
 // that the shock, contact and rarefaction are all present.
 //
 //   build/release/bench/relsph_bench --benchmark_filter=Step --benchmark_counters_tabular=true
+//
+// RELSPH_BENCH_MIN_TIME (seconds, default 1) sets the minimum time of the whole-step benchmarks;
+// the bench.smallest_sizes test runs each family's smallest size with a short one, so that a
+// benchmark whose set-up no longer runs fails a test.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +24,26 @@
 namespace {
 
 using namespace relsph::solver;
+
+double g_min_time = 1.0;  ///< RELSPH_BENCH_MIN_TIME
+
+// Whole steps from a developed state (make() returns a fresh one). Every kRestart steps the run
+// starts again from a fresh state, timing paused, so that a long measurement never runs a scene
+// (e.g. a shock tube without dissipation) into its late-time breakdown.
+constexpr int kRestart = 200;
+template <class Make, class Sim>
+void time_steps(benchmark::State& state, const Make& make, std::unique_ptr<Sim>& sim) {
+  int since = 0;
+  for (auto _ : state) {
+    if (++since > kRestart) {
+      state.PauseTiming();
+      sim = make();
+      since = 1;
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(sim->step(1.0));
+  }
+}
 
 const char* kScene = R"(
 [scene]
@@ -68,11 +94,16 @@ void BM_StepMultiD(benchmark::State& state, std::string scene_file,
   const int threads = static_cast<int>(state.range(1));
   overrides.push_back("dissipation.scheme=" + std::string(P::Dissipation::name));
   const Scene scene = load_scene(std::string(RELSPH_SCENE_DIR) + "/" + scene_file, overrides);
-  Simulation<P> sim(typename P::Eos{scene.gamma}, solver_params(scene, threads, resolution),
-                    place_particles<P::D>(scene, make_profile(scene), resolution));
-  for (int k = 0; k < 20; ++k) sim.step(1.0);
-  const long n = static_cast<long>(sim.particles().n_real);
-  for (auto _ : state) benchmark::DoNotOptimize(sim.step(1.0));
+  const auto make = [&] {
+    auto sim = std::make_unique<Simulation<P>>(
+        typename P::Eos{scene.gamma}, solver_params(scene, threads, resolution),
+        place_particles<P::D>(scene, make_profile(scene), resolution));
+    for (int k = 0; k < 20; ++k) sim->step(1.0);
+    return sim;
+  };
+  auto sim = make();
+  const long n = static_cast<long>(sim->particles().n_real);
+  time_steps(state, make, sim);
   state.counters["particle_updates_per_second"] =
       benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["particles"] = static_cast<double>(n);
@@ -89,11 +120,15 @@ void BM_StepMetric(benchmark::State& state, std::string scene_file,
                    std::vector<std::string> overrides) {
   const long n = state.range(0);
   const Scene scene = load_scene(std::string(RELSPH_SCENE_DIR) + "/" + scene_file, overrides);
-  Simulation<P> sim(typename P::Eos{scene.gamma}, solver_params(scene, 1, n),
-                    place_particles<1>(scene, make_profile(scene), n),
-                    make_metric<typename P::Metric>(scene));
-  for (int k = 0; k < 20; ++k) sim.step(1.0);
-  for (auto _ : state) benchmark::DoNotOptimize(sim.step(1.0));
+  const auto make = [&] {
+    auto sim = std::make_unique<Simulation<P>>(
+        typename P::Eos{scene.gamma}, solver_params(scene, 1, n),
+        place_particles<1>(scene, make_profile(scene), n), make_metric<typename P::Metric>(scene));
+    for (int k = 0; k < 20; ++k) sim->step(1.0);
+    return sim;
+  };
+  auto sim = make();
+  time_steps(state, make, sim);
   state.counters["particle_updates_per_second"] =
       benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -108,8 +143,9 @@ template <class P>
 void BM_Step(benchmark::State& state, std::string scheme) {
   const long n = state.range(0);
   const int threads = static_cast<int>(state.range(1));
-  auto sim = make_simulation<P>(n, threads, scheme);
-  for (auto _ : state) benchmark::DoNotOptimize(sim->step(1.0));
+  const auto make = [&] { return make_simulation<P>(n, threads, scheme); };
+  auto sim = make();
+  time_steps(state, make, sim);
   rate(state, n);
   state.counters["threads"] = threads;
 }
@@ -189,7 +225,7 @@ void sizes(benchmark::internal::Benchmark* b) {
   for (long n : {1000L, 10000L, 100000L, 1000000L}) b->Args({n, 1});
   b->Args({100000L, 2});
   b->Args({1000000L, 2});
-  b->Unit(benchmark::kMillisecond)->MinTime(1.0);
+  b->Unit(benchmark::kMillisecond)->MinTime(g_min_time);
 }
 void small_sizes(benchmark::internal::Benchmark* b) {
   for (long n : {1000L, 10000L, 100000L}) b->Args({n});
@@ -199,19 +235,19 @@ void small_sizes(benchmark::internal::Benchmark* b) {
 void multi_d_sizes_2d(benchmark::internal::Benchmark* b) {
   for (long n : {256L, 1024L, 4096L}) b->Args({n, 1});
   b->Args({4096L, 2});
-  b->Unit(benchmark::kMillisecond)->MinTime(1.0);
+  b->Unit(benchmark::kMillisecond)->MinTime(g_min_time);
 }
 void multi_d_sizes_3d(benchmark::internal::Benchmark* b) {
   for (long n : {32L, 64L, 128L}) b->Args({n, 1});
   b->Args({128L, 2});
-  b->Unit(benchmark::kMillisecond)->MinTime(1.0);
+  b->Unit(benchmark::kMillisecond)->MinTime(g_min_time);
 }
 
 using M4NoneGaugeWave = Physics<1, CubicSpline, IdealGasEos, NoDissipation, true, GaugeWave>;
 using M4NoneStaticLapse = Physics<1, CubicSpline, IdealGasEos, NoDissipation, true, StaticLapse>;
 void metric_sizes(benchmark::internal::Benchmark* b) {
   for (long n : {1000L, 10000L, 100000L}) b->Args({n});
-  b->Unit(benchmark::kMillisecond)->MinTime(1.0);
+  b->Unit(benchmark::kMillisecond)->MinTime(g_min_time);
 }
 
 using M4Switch2D = Physics<2, CubicSpline, IdealGasEos, SwitchedDissipation, true>;
@@ -222,6 +258,13 @@ using M4None3D = Physics<3, CubicSpline, IdealGasEos, NoDissipation, true>;
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const char* t = std::getenv("RELSPH_BENCH_MIN_TIME")) {
+    g_min_time = std::atof(t);
+    if (!(g_min_time > 0.0)) {
+      std::fprintf(stderr, "relsph_bench: RELSPH_BENCH_MIN_TIME='%s' must be a number > 0\n", t);
+      return 2;
+    }
+  }
   const std::vector<std::string> tube_2d{"initial.left.vt=0.0", "initial.left.N=10.0"};
   benchmark::RegisterBenchmark("Step2D/m4_switch", BM_StepMultiD<M4Switch2D>,
                                std::string("riemann_tangential_2d.toml"), tube_2d)
@@ -236,8 +279,12 @@ int main(int argc, char** argv) {
                                std::string("shocktube_mild_3d.toml"), std::vector<std::string>{})
       ->Apply(multi_d_sizes_3d);
   // The same advection flat, in the gauge wave, and the stationary flow of the static lapse.
-  const std::vector<std::string> flat_sine{"physics.gamma=\"5/3\"", "dissipation.scheme=\"none\"",
-                                           "initial.v=0.5", "time.cfl=0.3"};
+  const std::vector<std::string> flat_sine{"physics.gamma=\"5/3\"",
+                                           "dissipation.scheme=\"none\"",
+                                           "dissipation.reconstruction=\"none\"",
+                                           "time.courant_speed=\"lab\"",
+                                           "initial.v=0.5",
+                                           "time.cfl=0.3"};
   benchmark::RegisterBenchmark("StepMetric/minkowski", BM_StepMetric<M4None>,
                                std::string("sine_advection.toml"), flat_sine)
       ->Apply(metric_sizes);
