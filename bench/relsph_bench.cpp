@@ -229,7 +229,7 @@ void sizes(benchmark::internal::Benchmark* b) {
 }
 void small_sizes(benchmark::internal::Benchmark* b) {
   for (long n : {1000L, 10000L, 100000L}) b->Args({n});
-  b->Unit(benchmark::kMillisecond);
+  b->Unit(benchmark::kMillisecond)->MinTime(g_min_time);
 }
 
 void multi_d_sizes_2d(benchmark::internal::Benchmark* b) {

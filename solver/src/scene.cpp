@@ -406,6 +406,11 @@ Scene build_scene(toml::table root, const std::string& origin,
   }
   require(in.type == "test_particle" || !r.find("time.dt"), r, "time.dt",
           "sets the fixed step of test particles; SPH runs take the Courant step");
+  // The floor compares line-of-sight velocities as special relativity composes them.
+  require(s.dissipation_params.reconstruction_mach == 0.0 ||
+              r.string("metric.type", "minkowski") == "minkowski",
+          r, "dissipation.reconstruction_mach",
+          "is defined for flat space (metric.type = \"minkowski\") only");
   read_metric(s, r);
   s.line = profile_line(s, r);
   if (in.type == "riemann" && !in.waves.empty()) {

@@ -238,6 +238,52 @@ TEST(PairSums, EqualBruteForceWithTheCompressionFloor) {
   compare_with_brute_force<1>(line, 40, 19, SlopeLimiter::VanLeer, CourantSpeed::Lab, 0.3);
 }
 
+// With the floor on, the rates in a periodic box still sum to zero (sum nu dS/dt = 0 and
+// sum nu deps/dt = 0 to round-off: the factor is symmetric in the pair), and they differ from the
+// limiter's alone (the floor acts). A floor computed from one particle's sound speed twice, or
+// with the velocities swapped, fails one of the two.
+template <int D>
+void compression_floor_conserves_and_acts(int side, unsigned seed) {
+  using Phys = Switched<D>;
+  const auto rates = [&](double mach) {
+    SolverParams params;
+    params.eta = 1.2;
+    params.domain = periodic_box(D);
+    params.dissipation.reconstruction = SlopeLimiter::VanLeer;
+    params.dissipation.reconstruction_mach = mach;
+    Simulation<Phys> sim(IdealGasEos{5.0 / 3.0}, params, random_state<D>(side, seed));
+    const Derivatives<D> d = sim.evaluate_rates();
+    const ParticleSet<D>& p = sim.particles();
+    Vec<D> sum_s = Vec<D>::Zero();
+    Vec<D> abs_s = Vec<D>::Zero();
+    double sum_e = 0.0;
+    double abs_e = 0.0;
+    for (std::size_t i = 0; i < p.n_real; ++i) {
+      sum_s += p.nu[i] * d.dS[i];
+      abs_s += (p.nu[i] * d.dS[i]).cwiseAbs();
+      sum_e += p.nu[i] * d.deps[i];
+      abs_e += std::abs(p.nu[i] * d.deps[i]);
+    }
+    for (int k = 0; k < D; ++k) EXPECT_LT(std::abs(sum_s[k]), 1e-13 * abs_s[k]) << "M = " << mach;
+    EXPECT_LT(std::abs(sum_e), 1e-13 * abs_e) << "M = " << mach;
+    return std::vector<Vec<D>>(d.dS.begin(), d.dS.begin() + static_cast<long>(p.n_real));
+  };
+  const auto limiter_only = rates(0.0);
+  const auto with_floor = rates(0.3);
+  double changed = 0.0;
+  double scale = 0.0;
+  for (std::size_t i = 0; i < limiter_only.size(); ++i) {
+    changed = std::max(changed, (with_floor[i] - limiter_only[i]).norm());
+    scale = std::max(scale, limiter_only[i].norm());
+  }
+  EXPECT_GT(changed, 1e-3 * scale);
+}
+
+TEST(PairSums, CompressionFloorConservesAndActs) {
+  compression_floor_conserves_and_acts<1>(40, 20);
+  compression_floor_conserves_and_acts<2>(14, 21);
+}
+
 // The Courant speed relative to the flow (time.courant_speed = "flow"): the pair's closing signal
 // speed and K_ab v_sig,ab, summed like the signal speed (with mirror images' reversed velocity).
 TEST(PairSums, EqualBruteForceWithTheFlowCourantSpeed) {

@@ -126,6 +126,11 @@ TEST(Scene, BadValuesNameTheKeyAndValue) {
       error_of(kScene, {"dissipation.scheme=\"switch\"", "dissipation.reconstruction=\"van_leer\"",
                         "dissipation.reconstruction_mach=1"}),
       "");
+  const std::string g =
+      error_of(kScene, {"dissipation.scheme=\"switch\"", "dissipation.reconstruction=\"van_leer\"",
+                        "dissipation.reconstruction_mach=1", "metric.type=\"gauge_wave\""});
+  EXPECT_NE(g.find("flat space"), std::string::npos) << g;
+  EXPECT_NE(g.find("dissipation.reconstruction_mach"), std::string::npos) << g;
 }
 
 TEST(Scene, OverridesApplyAndUnknownOverridesFail) {

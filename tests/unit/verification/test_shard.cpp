@@ -217,8 +217,9 @@ TEST(Shard, MergesThatMustBeRefused) {
   // A scene file changed since the shards ran.
   const fs::path scene = d / "scenes" / "sine_advection.toml";
   const std::string original = read(scene);
-  ASSERT_TRUE(std::regex_search(original, std::regex("cfl = [0-9.]+")));
-  std::ofstream(scene) << std::regex_replace(original, std::regex("cfl = [0-9.]+"), "cfl = 0.5");
+  const std::string edited = std::regex_replace(original, std::regex("cfl = [0-9.]+"), "cfl = 0.5");
+  ASSERT_NE(edited, original);
+  std::ofstream(scene) << edited;
   expect_refused(merge_options(d, {"s1", "s2"}, "out"),
                  {scene.string(), "differs from the scene file the shards ran"});
   std::ofstream(scene) << original;

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 #include <vector>
 
 #include "relsph/solver/dissipation.hpp"
@@ -136,6 +137,10 @@ class DissipationSwitch {
   void update(ParticleSet<D>& p, const Nb& nb, const DissipationParams& d, double dt_prev,
               int threads) {
     const std::size_t nr = p.n_real;
+    if (d.entropy_trigger && n_prev_.size() < nr) {
+      throw std::logic_error(
+          "DissipationSwitch::update: the entropy trigger is on, but reset() was told it is off");
+    }
     compute_gradients<Physics>(p, nb, div_, grad_n_, grad_p_, threads);
     for (std::size_t g = nr; g < p.size(); ++g) div_[g] = div_[p.source[g]];
     if (d.noise_trigger) {
