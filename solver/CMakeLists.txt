@@ -11,6 +11,8 @@ add_library(relsph_solver
   src/placement_multi_d.cpp
   src/output.cpp
   src/scene.cpp
+  src/scene_dissipation.cpp
+  src/scene_initial.cpp
   src/scene_metric.cpp
   src/scene_schema.cpp
   src/scene_toml.cpp)

@@ -1,5 +1,6 @@
 # relsph_verification: references from scenes, error norms, the multi-resolution harness.
 add_library(relsph_verification
+  src/gate_checks.cpp
   src/harness.cpp
   src/harness_evaluate.cpp
   src/harness_jobs.cpp

@@ -139,6 +139,15 @@ inline void require(bool ok, const Reader& r, const std::string& path, const std
   if (!ok) r.fail(path, why);
 }
 
+/// Reads [dissipation] into s (scene_dissipation.cpp).
+void read_dissipation(Scene& s, const Reader& r);
+
+/// Reads [initial] into s.initial, after [physics], [time] and [domain] (scene_initial.cpp).
+void read_initial(Scene& s, const Reader& r);
+
+/// The line of the 1-D profile, once [initial] and [metric] are read (scene_initial.cpp).
+ProfileLine profile_line(const Scene& s, const Reader& r);
+
 /// Reads [metric] into s.metric and checks it against the rest of the scene (scene_metric.cpp).
 void read_metric(Scene& s, const Reader& r);
 

@@ -37,12 +37,6 @@ std::string fnv1a_hex(const std::string& bytes) {
 
 namespace detail {
 
-std::string format_number(double x) {
-  std::ostringstream out;
-  out << std::setprecision(4) << x;
-  return out.str();
-}
-
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream buf;

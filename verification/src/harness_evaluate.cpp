@@ -8,21 +8,12 @@
 #include <sstream>
 
 #include "harness_internal.hpp"
+#include "relsph/verification/gate_checks.hpp"
 #include "relsph/verification/norms.hpp"
 #include "relsph/verification/profiles.hpp"
 #include "relsph/verification/reference.hpp"
 
 namespace relsph::verification::detail {
-
-namespace {
-
-json norms_json(const std::map<std::string, double>& m) {
-  json j = json::object();
-  for (const auto& [k, v] : m) j[k] = v;
-  return j;
-}
-
-}  // namespace
 
 json evaluate_scene(const HarnessOptions& opt, const SceneEntry& entry,
                     const std::vector<Job*>& runs, const json& baseline, json& new_baseline,
@@ -177,11 +168,8 @@ json evaluate_scene(const HarnessOptions& opt, const SceneEntry& entry,
                                                                c.field, c.region_min, c.region_max)
                                  : plateau_deviation(state, res.time, *reference, c.field,
                                                      c.region_min, c.region_max);
-        gate(std::string(point ? "mean |" : "mean ") + c.field + "/exact - 1" + (point ? "|" : "") +
-                 " on [" + std::to_string(c.region_min).substr(0, 5) + ", " +
-                 std::to_string(c.region_max).substr(0, 5) +
-                 "] at N=" + std::to_string(r->particles),
-             std::abs(dev), c.max_relative, std::abs(dev) <= c.max_relative);
+        gate(plateau_gate_name(c, r->particles, point != nullptr), std::abs(dev), c.max_relative,
+             std::abs(dev) <= c.max_relative);
       }
     }
     // Front positions (shock speeds): every run with an exact reference.
@@ -189,19 +177,9 @@ json evaluate_scene(const HarnessOptions& opt, const SceneEntry& entry,
       json fronts = json::array();
       for (const FrontCheck& c : spec.fronts) {
         if (c.at_particles != 0 && r->particles != c.at_particles) continue;
-        const FrontPosition f =
-            front_position(state, res.time, *reference, c.field, c.window_min, c.window_max);
-        const double offset =
-            std::isnan(f.sph) ? std::numeric_limits<double>::infinity() : std::abs(f.sph - f.exact);
-        fronts.push_back({{"name", c.name},
-                          {"field", c.field},
-                          {"x", std::isnan(f.sph) ? json(nullptr) : json(f.sph)},
-                          {"x_exact", f.exact},
-                          {"level", f.level},
-                          {"crossings", f.sph_crossings}});
-        gate(c.name + " position (" + c.field + " crosses " + format_number(f.level) +
-                 ") at N=" + std::to_string(r->particles) + ", |x - x_exact|",
-             offset, c.max_offset, offset <= c.max_offset);
+        const FrontVerdict f = check_front(c, state, res.time, *reference, r->particles);
+        fronts.push_back(f.entry);
+        gate(f.gate_name, f.offset, c.max_offset, f.offset <= c.max_offset);
       }
       if (!fronts.empty()) rj["fronts"] = fronts;
     }

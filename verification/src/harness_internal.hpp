@@ -44,8 +44,6 @@ struct Job {
 
 std::string read_file(const fs::path& p);
 std::string git_revision(const fs::path& dir);
-/// Four significant digits, for gate names.
-std::string format_number(double x);
 
 /// The scenes of opt.scene_dir that opt selects, with their overrides and verify specs; refuses
 /// unknown names and, before any run, scenes whose exact reference or front windows are invalid

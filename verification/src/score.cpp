@@ -20,6 +20,7 @@
 
 #include "relsph/exact/eos.hpp"
 #include "relsph/solver/errors.hpp"
+#include "relsph/verification/gate_checks.hpp"
 #include "relsph/verification/harness.hpp"
 #include "relsph/verification/norms.hpp"
 #include "relsph/verification/profiles.hpp"
@@ -182,12 +183,6 @@ std::string safe_name(const std::string& s) {
   for (char c : s)
     out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
   return out.empty() ? "external" : out;
-}
-
-json norms_json(const std::map<std::string, double>& m) {
-  json j = json::object();
-  for (const auto& [k, v] : m) j[k] = v;
-  return j;
 }
 
 std::string read_text(const fs::path& p) {
@@ -557,29 +552,15 @@ int run_score(const ScoreOptions& o) {
         if (c.at_particles != 0 && in.data.resolution != c.at_particles) continue;
         const double dev =
             plateau_deviation(state, in.time, *reference, c.field, c.region_min, c.region_max);
-        gate("mean " + c.field + "/exact - 1 on [" + std::to_string(c.region_min).substr(0, 5) +
-                 ", " + std::to_string(c.region_max).substr(0, 5) +
-                 "] at N=" + std::to_string(in.data.resolution),
-             std::abs(dev), c.max_relative, std::abs(dev) <= c.max_relative);
+        gate(plateau_gate_name(c, in.data.resolution), std::abs(dev), c.max_relative,
+             std::abs(dev) <= c.max_relative);
       }
       json fronts = json::array();
       for (const FrontCheck& c : spec.fronts) {
         if (c.at_particles != 0 && in.data.resolution != c.at_particles) continue;
-        const FrontPosition f =
-            front_position(state, in.time, *reference, c.field, c.window_min, c.window_max);
-        const double offset =
-            std::isnan(f.sph) ? std::numeric_limits<double>::infinity() : std::abs(f.sph - f.exact);
-        fronts.push_back({{"name", c.name},
-                          {"field", c.field},
-                          {"x", std::isnan(f.sph) ? json(nullptr) : json(f.sph)},
-                          {"x_exact", f.exact},
-                          {"level", f.level},
-                          {"crossings", f.sph_crossings}});
-        std::ostringstream level;
-        level << std::setprecision(4) << f.level;
-        gate(c.name + " position (" + c.field + " crosses " + level.str() +
-                 ") at N=" + std::to_string(in.data.resolution) + ", |x - x_exact|",
-             offset, c.max_offset, offset <= c.max_offset);
+        const FrontVerdict f = check_front(c, state, in.time, *reference, in.data.resolution);
+        fronts.push_back(f.entry);
+        gate(f.gate_name, f.offset, c.max_offset, f.offset <= c.max_offset);
       }
       if (!fronts.empty()) rj["fronts"] = fronts;
     }

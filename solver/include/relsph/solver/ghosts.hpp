@@ -7,7 +7,9 @@
 // (particles.hpp) when the source's density and primitives are known. The same mechanism would
 // fill the halo of a neighbouring domain in a decomposed run.
 #include <cstddef>
+#include <sstream>
 
+#include "relsph/solver/errors.hpp"
 #include "relsph/solver/geometry.hpp"
 #include "relsph/solver/particles.hpp"
 
@@ -76,5 +78,37 @@ class GhostBuilder {
     });
   }
 };
+
+/// A pair sees one image of each particle only while every kernel support (support times h)
+/// is below half of each periodic extent (one image per face). Refuses the state otherwise:
+/// InputError at the start (`initial`), NumericalError later (t for the message).
+template <int D>
+void check_support_fits_period(const ParticleSet<D>& p, const Domain& dom, double support, double t,
+                               bool initial) {
+  if constexpr (D > 1) {
+    double widest = 0.0;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < p.n_real; ++i) {
+      if (p.h[i] > widest) {
+        widest = p.h[i];
+        at = i;
+      }
+    }
+    for (int d = 0; d < D; ++d) {
+      const Axis& ax = dom.axis[static_cast<std::size_t>(d)];
+      if (ax.periodic() && support * widest > 0.5 * ax.length()) {
+        std::ostringstream msg;
+        msg << "the kernel support 2h = " << support * widest << " of particle " << p.id[at]
+            << " exceeds half the periodic extent of axis "
+            << "xyz"[d] << " (length " << ax.length() << ")"
+            << " (t = " << t << "): the box needs more lattice rows across, or a higher resolution";
+        if (initial) throw InputError(msg.str());
+        throw NumericalError(msg.str());
+      }
+    }
+  } else {
+    (void)p, (void)dom, (void)support, (void)t, (void)initial;
+  }
+}
 
 }  // namespace relsph::solver

@@ -24,6 +24,7 @@
 #include "relsph/solver/ghosts.hpp"
 #include "relsph/solver/integrator.hpp"
 #include "relsph/solver/metric.hpp"
+#include "relsph/solver/metric_points.hpp"
 #include "relsph/solver/metric_terms.hpp"
 #include "relsph/solver/neighbours.hpp"
 #include "relsph/solver/particle_order.hpp"
@@ -93,7 +94,7 @@ class Simulation {
         rk_(make_runge_kutta(params.integrator)),
         metric_(metric),
         p_(std::move(initial)) {
-    if constexpr (curved) factors_.metric = &metric_points_;
+    if constexpr (curved) factors_.metric = &metric_points_.points();
     factors_.flow_courant = params_.courant_speed == CourantSpeed::Flow;
     p_.n_real = p_.x.size();
     p_.resize(p_.n_real, with_omega, with_K);
@@ -173,11 +174,7 @@ class Simulation {
         const bool last_stage = k + 1 == rk_.stages;
         int outside = 0;
         if constexpr (curved) {
-          if (last_stage) {
-            landed_metric_.resize(nr);
-            landed_x_.resize(nr);
-            landed_time_ = t_next;
-          }
+          if (last_stage) metric_points_.begin_landing(nr, t_next);
         }
 #pragma omp parallel for schedule(static) num_threads(params_.threads) reduction(+ : outside)
         for (std::size_t i = 0; i < nr; ++i) {
@@ -193,11 +190,10 @@ class Simulation {
           if constexpr (curved) {
             // The admissible set depends on the position through the metric, so convexity does
             // not carry over from the Euler steps: each stage is checked where it lands (the last
-            // one here, the others by the next stage's metric, stage_admissible).
+            // one here, the others by the next stage's metric, MetricPoints::admissible).
             if (last_stage) {
-              landed_metric_[i] = metric_at<Metric, D>(metric_, t_next, p_.x[i]);
-              landed_x_[i] = p_.x[i];
-              if (!p_.frozen[i] && !admissible_at(landed_metric_[i], p_.S[i], p_.eps[i])) ++outside;
+              const bool inside = metric_points_.land(i, metric_, p_.x[i], p_.S[i], p_.eps[i]);
+              if (!p_.frozen[i] && !inside) ++outside;
             }
           }
         }
@@ -249,7 +245,7 @@ class Simulation {
                                               p_.N.begin() + static_cast<long>(p_.n_real));
     prepare_density();
     update_metric(t_);
-    conserved_from_primitives<Physics>(eos_, p_, metric_points_,
+    conserved_from_primitives<Physics>(eos_, p_, metric_points_.points(),
                                        params_.thermal_from_profile ? &profile_density : nullptr);
     if constexpr (with_K) switch_.reset(p_.n_real, params_.dissipation.entropy_trigger);
   }
@@ -296,7 +292,7 @@ class Simulation {
           Neighbours<D>::reuses_candidates ? &ranges_ : nullptr);
       counters_.density_iterations += stats.iterations;
       const Reach need = reach();
-      check_support_fits_period();
+      check_support_fits_period(p_, params_.domain, Kernel::support, t_, steps_ == 0);
       bool covered = true;
       for (int d = 0; d < D; ++d) {
         const Axis& ax = params_.domain.axis[static_cast<std::size_t>(d)];
@@ -311,37 +307,9 @@ class Simulation {
     GhostBuilder<D>::copy_from_sources(p_, GhostCopy::Density);
   }
 
-  // A pair sees one image of each particle only while every kernel support is below half of
-  // each periodic extent (one image per face, ghosts.hpp).
-  void check_support_fits_period() const {
-    if constexpr (D > 1) {
-      double widest = 0.0;
-      std::size_t at = 0;
-      for (std::size_t i = 0; i < p_.n_real; ++i) {
-        if (p_.h[i] > widest) {
-          widest = p_.h[i];
-          at = i;
-        }
-      }
-      for (int d = 0; d < D; ++d) {
-        const Axis& ax = params_.domain.axis[static_cast<std::size_t>(d)];
-        if (ax.periodic() && Kernel::support * widest > 0.5 * ax.length()) {
-          std::ostringstream msg;
-          msg << "the kernel support 2h = " << Kernel::support * widest << " of particle "
-              << p_.id[at] << " exceeds half the periodic extent of axis "
-              << "xyz"[d] << " (length " << ax.length() << ")"
-              << " (t = " << t_
-              << "): the box needs more lattice rows across, or a higher resolution";
-          if (steps_ == 0) throw InputError(msg.str());
-          throw NumericalError(msg.str());
-        }
-      }
-    }
-  }
-
   void recover_primitives() {
-    const RecoveryTally tally =
-        solver::recover_primitives<Physics>(eos_, p_, metric_points_, params_.threads, t_, steps_);
+    const RecoveryTally tally = solver::recover_primitives<Physics>(
+        eos_, p_, metric_points_.points(), params_.threads, t_, steps_);
     counters_.recovery_iterations += tally.iterations;
     counters_.cold_floor += tally.cold_floor;
     counters_.recoveries += tally.recoveries;
@@ -352,7 +320,7 @@ class Simulation {
     prepare_density();
     update_metric(stage_time);
     if constexpr (curved) {
-      if (check_admissible && !stage_admissible()) return false;
+      if (check_admissible && !metric_points_.admissible(p_, params_.threads)) return false;
     } else {
       (void)check_admissible;
     }
@@ -375,39 +343,13 @@ class Simulation {
   // The metric at every particle (ghosts included) at the stage's time; nothing in flat space.
   void update_metric(double stage_time) {
     if constexpr (curved) {
-      metric_points_.resize(p_.size());
-      // The last stage of a step evaluated the metric where the particles landed (the
-      // admissibility check): the next step's first stage reuses it where (t, x) are the same.
-      const bool landed = stage_time == landed_time_;
-      const std::size_t cached = landed ? landed_x_.size() : 0;
-#pragma omp parallel for schedule(static) num_threads(params_.threads)
-      for (std::size_t i = 0; i < p_.size(); ++i) {
-        if (i < cached && p_.x[i] == landed_x_[i]) {
-          metric_points_[i] = landed_metric_[i];
-        } else {
-          metric_points_[i] = metric_at<Metric, D>(metric_, stage_time, p_.x[i]);
-        }
-      }
+      metric_points_.update(metric_, stage_time, p_, params_.threads);
     } else {
       (void)stage_time;
     }
   }
   const std::vector<LocalMetric<D>>* metric_points_or_null() const {
-    return curved ? &metric_points_ : nullptr;
-  }
-  /// Every real particle in the admissible set at this stage's metric.
-  bool stage_admissible() const {
-    int outside = 0;
-#pragma omp parallel for schedule(static) num_threads(params_.threads) reduction(+ : outside)
-    for (std::size_t i = 0; i < p_.n_real; ++i) {
-      if (!p_.frozen[i] && !admissible_at(metric_points_[i], p_.S[i], p_.eps[i])) ++outside;
-    }
-    return outside == 0;
-  }
-  /// In the admissible set at the metric m: (eps + beta.S)/alpha >= sqrt(1 + gamma^ij S_i S_j).
-  static bool admissible_at(const LocalMetric<D>& m, const V& S, double eps) {
-    return eulerian_energy<D>(m, S, eps) >=
-           std::sqrt(1.0 + spatial_norm2_upper<D>(m, S)) * (1.0 - kColdTolerance);
+    return curved ? &metric_points_.points() : nullptr;
   }
 
   void check_finite() const {
@@ -427,11 +369,7 @@ class Simulation {
   SolverParams params_;
   RungeKutta rk_;
   [[no_unique_address]] Metric metric_;
-  std::vector<LocalMetric<D>> metric_points_;  ///< curved metric: at every particle, this stage
-  std::vector<LocalMetric<D>>
-      landed_metric_;        ///< curved metric: at the real particles after the last stage
-  std::vector<V> landed_x_;  ///< where landed_metric_ was evaluated
-  double landed_time_ = std::numeric_limits<double>::quiet_NaN();  ///< and when
+  MetricPoints<Metric, D> metric_points_;  ///< curved metric: at the particles (empty if flat)
   ParticleSet<D> p_;
   Neighbours<D> nb_;
   GhostBuilder<D> ghosts_;
