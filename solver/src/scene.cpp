@@ -42,7 +42,7 @@ Scene build_scene(toml::table root, const std::string& origin,
 
   read_dissipation(s, r);
 
-  s.integrator = r.choice("time.integrator", "rk3", {"euler", "rk2", "rk3"});
+  s.integrator = r.choice("time.integrator", "rk3", {"euler", "rk2", "rk3", "leapfrog"});
   s.courant_speed = r.choice("time.courant_speed", "lab", {"lab", "flow"});
   s.cfl = r.number("time.cfl", 0.3);
   require(s.cfl > 0.0 && s.cfl <= 4.0, r, "time.cfl", "must lie in (0, 4]");

@@ -14,6 +14,8 @@ void read_metric(Scene& s, const Reader& r) {
   MetricParams& m = s.metric;
   m.type = r.choice("metric.type", "minkowski",
                     {"minkowski", "gauge_wave", "static_lapse", "kerr_schild"});
+  require(s.integrator != "leapfrog" || m.type == "minkowski", r, "time.integrator",
+          "'leapfrog' is built for flat space only (metric.type = '" + m.type + "')");
   for (const std::string type : {"minkowski", "gauge_wave", "static_lapse", "kerr_schild"}) {
     if (type == m.type) continue;
     for (const auto& k : metric_parameter_names(type)) {

@@ -133,6 +133,18 @@ TEST(Scene, BadValuesNameTheKeyAndValue) {
   EXPECT_NE(g.find("dissipation.reconstruction_mach"), std::string::npos) << g;
 }
 
+TEST(Scene, LeapfrogIsAcceptedInFlatSpaceOnly) {
+  EXPECT_EQ(error_of(kScene, {"time.integrator=\"leapfrog\""}), "");
+  EXPECT_EQ(parse_scene(kScene, "scene.toml", {"time.integrator=\"leapfrog\""}).integrator,
+            "leapfrog");
+  const std::string g =
+      error_of(kScene, {"time.integrator=\"leapfrog\"", "metric.type=\"gauge_wave\""});
+  EXPECT_NE(g.find("time.integrator"), std::string::npos) << g;
+  EXPECT_NE(g.find("flat space"), std::string::npos) << g;
+  const std::string u = error_of(kScene, {"time.integrator=\"verlet\""});
+  EXPECT_NE(u.find("leapfrog"), std::string::npos) << u;  // the known names are listed
+}
+
 TEST(Scene, OverridesApplyAndUnknownOverridesFail) {
   const Scene s =
       parse_scene(kScene, "scene.toml", {"physics.kernel=wendland-c2", "initial.particles=64"});

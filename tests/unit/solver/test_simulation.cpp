@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <random>
+#include <vector>
 
 #include "relsph/solver/simulation.hpp"
 
@@ -55,7 +57,15 @@ TEST(Simulation, UniformPeriodicLatticeHasTheInputDensityEverywhere) {
 // baryon numbers (h varies by a factor ~10 between neighbours), dissipation switched on and a
 // large Courant number (particles cross the period mid-step): drift at round-off level only.
 // This is what caught ghost regions too narrow for overshooting particles.
-class PeriodicRandomBox : public ::testing::TestWithParam<double> {};
+// Both integrators: the Runge–Kutta stages and the leapfrog's kicks each add antisymmetric pair
+// terms times one dt.
+struct Stepping {
+  const char* integrator;
+  double cfl;
+};
+void PrintTo(const Stepping& s, std::ostream* os) { *os << s.integrator << " at " << s.cfl; }
+
+class PeriodicRandomBox : public ::testing::TestWithParam<Stepping> {};
 
 TEST_P(PeriodicRandomBox, ConservesExactly) {
   std::mt19937_64 rng(7);
@@ -73,7 +83,8 @@ TEST_P(PeriodicRandomBox, ConservesExactly) {
     p.nu[i] *= mass(rng);
   }
   SolverParams s = params_1d(BoundaryKind::Periodic, BoundaryKind::Periodic);
-  s.cfl = GetParam();
+  s.integrator = GetParam().integrator;
+  s.cfl = GetParam().cfl;
   s.dissipation.K_max = 1.0;
   Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0}, s, std::move(p));
   const Totals<1> t0 = sim.totals();
@@ -89,7 +100,44 @@ TEST_P(PeriodicRandomBox, ConservesExactly) {
   EXPECT_GT(k_max, 0.1);
 }
 
-INSTANTIATE_TEST_SUITE_P(CourantNumbers, PeriodicRandomBox, ::testing::Values(0.3, 0.6, 1.2));
+INSTANTIATE_TEST_SUITE_P(CourantNumbers, PeriodicRandomBox,
+                         ::testing::Values(Stepping{"rk3", 0.3}, Stepping{"rk3", 0.6},
+                                           Stepping{"rk3", 1.2}, Stepping{"leapfrog", 0.3},
+                                           Stepping{"leapfrog", 0.6}));
+
+// The leapfrog is second order in dt: a sound wave at a fixed resolution, stepped at three
+// Courant numbers, against the same wave stepped at a small one by rk3: the error quarters with
+// each halving of dt.
+TEST(Simulation, LeapfrogIsSecondOrderInTime) {
+  const std::size_t n = 100;
+  const auto run = [&](const char* integrator, double cfl) {
+    ParticleSet<1> p = lattice_1d(n, 0.0, 1.0, 1.0, 1.0, 1.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double phase = 2.0 * M_PI * p.x[i][0];
+      p.v[i][0] = 0.2 * std::sin(phase);
+      p.gamma[i] = 1.0 / std::sqrt(1.0 - p.v[i][0] * p.v[i][0]);
+      p.P[i] = 1.0 + 0.3 * std::cos(phase);
+    }
+    SolverParams s = params_1d(BoundaryKind::Periodic, BoundaryKind::Periodic);
+    s.integrator = integrator;
+    s.cfl = cfl;
+    Simulation<Physics<1, CubicSpline, IdealGasEos, NoDissipation, true>> sim(
+        IdealGasEos{5.0 / 3.0}, s, std::move(p));
+    while (sim.time() < 0.3) sim.step(0.3 - sim.time());
+    return sim.particles();
+  };
+  const ParticleSet<1> exact = run("rk3", 0.02);
+  std::vector<double> error;
+  for (double cfl : {0.4, 0.2, 0.1}) {
+    const ParticleSet<1> p = run("leapfrog", cfl);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) sum += std::abs(p.S[i][0] - exact.S[i][0]);
+    error.push_back(sum / n);
+  }
+  ASSERT_GT(error[2], 0.0);
+  EXPECT_GT(error[0] / error[1], 3.5) << error[0] << " " << error[1];
+  EXPECT_GT(error[1] / error[2], 3.5) << error[1] << " " << error[2];
+}
 
 // A density square wave (contrast 4, equal baryon numbers) advected across the period at a large
 // Courant number: smoothing lengths jump by 4 just as particles overshoot the end mid-step.
@@ -119,6 +167,34 @@ TEST(Simulation, DensityJumpsCrossingThePeriodConserveExactly) {
   EXPECT_LT(std::abs(t1.momentum[0] - t0.momentum[0]) / t0.energy, 1e-12);
   EXPECT_LT(std::abs(t1.energy - t0.energy) / t0.energy, 1e-12);
   EXPECT_GT(sim.time() * 0.9, 1.0);  // crossed the period at least once
+}
+
+// The leapfrog's rates of the last step follow the particles when they are re-ordered: random
+// velocities re-sort often, and with unequal baryon numbers a rate kicking the wrong particle
+// would show in sum nu S at once.
+TEST(Simulation, LeapfrogRatesFollowTheParticleOrder) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> vel(-0.9, 0.9);
+  std::uniform_real_distribution<double> pres(0.1, 10.0);
+  std::uniform_real_distribution<double> mass(0.2, 1.0);
+  ParticleSet<1> p = lattice_1d(200, 0.0, 1.0, 1.0, 1.0, 1.0);
+  for (std::size_t i = 0; i < 200; ++i) {
+    p.v[i][0] = vel(rng);
+    p.gamma[i] = 1.0 / std::sqrt(1.0 - p.v[i][0] * p.v[i][0]);
+    p.P[i] = pres(rng);
+    p.nu[i] *= mass(rng);
+  }
+  SolverParams s = params_1d(BoundaryKind::Periodic, BoundaryKind::Periodic);
+  s.integrator = "leapfrog";
+  s.cfl = 0.5;
+  s.dissipation.K_max = 1.0;
+  Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0}, s, std::move(p));
+  const Totals<1> t0 = sim.totals();
+  for (int k = 0; k < 300; ++k) sim.step(1.0);
+  const Totals<1> t1 = sim.totals();
+  EXPECT_GT(sim.counters().resorts, 10);
+  EXPECT_LT(std::abs(t1.momentum[0] - t0.momentum[0]) / t0.energy, 1e-12);
+  EXPECT_LT(std::abs(t1.energy - t0.energy) / t0.energy, 1e-12);
 }
 
 TEST(Simulation, GasAtRestBetweenWallsStaysAtRest) {
@@ -238,7 +314,7 @@ namespace {
 // Every sum over neighbours runs in the same order whatever the thread count (a particle's
 // sums are its own; reductions are min/max or integer counts), so results are bitwise equal.
 TEST(Simulation, ResultsDoNotDependOnTheThreadCount) {
-  const auto run = [](int threads) {
+  const auto run = [](int threads, const char* integrator) {
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> vel(-0.8, 0.8);
     std::uniform_real_distribution<double> pres(0.1, 10.0);
@@ -250,18 +326,21 @@ TEST(Simulation, ResultsDoNotDependOnTheThreadCount) {
     }
     SolverParams s = params_1d(BoundaryKind::Periodic, BoundaryKind::Periodic);
     s.threads = threads;
+    s.integrator = integrator;
     Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0}, s, std::move(p));
     for (int k = 0; k < 100; ++k) sim.step(1.0);
     return sim.particles();
   };
-  const ParticleSet<1> one = run(1);
-  const ParticleSet<1> two = run(2);
-  ASSERT_EQ(one.n_real, two.n_real);
-  for (std::size_t i = 0; i < one.n_real; ++i) {
-    EXPECT_EQ(one.x[i][0], two.x[i][0]);
-    EXPECT_EQ(one.S[i][0], two.S[i][0]);
-    EXPECT_EQ(one.eps[i], two.eps[i]);
-    EXPECT_EQ(one.K[i], two.K[i]);
+  for (const char* integrator : {"rk3", "leapfrog"}) {
+    const ParticleSet<1> one = run(1, integrator);
+    const ParticleSet<1> two = run(2, integrator);
+    ASSERT_EQ(one.n_real, two.n_real);
+    for (std::size_t i = 0; i < one.n_real; ++i) {
+      EXPECT_EQ(one.x[i][0], two.x[i][0]) << integrator;
+      EXPECT_EQ(one.S[i][0], two.S[i][0]) << integrator;
+      EXPECT_EQ(one.eps[i], two.eps[i]) << integrator;
+      EXPECT_EQ(one.K[i], two.K[i]) << integrator;
+    }
   }
 }
 

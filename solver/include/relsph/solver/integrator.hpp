@@ -2,7 +2,8 @@
 // Strong-stability-preserving explicit Runge–Kutta schemes in Shu–Osher form (SPEC.md §2,
 // "Integrator: choose"): stage k computes U_k = a_k U^n + b_k (U_{k-1} + dt L(U_{k-1})).
 // Each stage is a convex combination of forward-Euler steps, each of which conserves
-// sum nu S and sum nu eps exactly, so the scheme does too.
+// sum nu S and sum nu eps exactly, so the scheme does too. The kick-drift-kick leapfrog (one
+// force evaluation per step) is not a Runge–Kutta scheme; Simulation::leapfrog_step has it.
 #include <array>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,9 @@ struct RungeKutta {
   std::array<double, 3> a{};  ///< weight of U^n
   std::array<double, 3> b{};  ///< weight of the Euler step from the previous stage
 };
+
+/// The integrator names a scene may give (time.integrator).
+inline bool is_leapfrog(const std::string& name) { return name == "leapfrog"; }
 
 inline RungeKutta make_runge_kutta(const std::string& name) {
   if (name == "euler") return {"euler", 1, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};

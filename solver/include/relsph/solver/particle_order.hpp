@@ -24,8 +24,8 @@ class ParticleOrder {
   /// Re-orders the real particles of p if they are out of order (1-D, ties broken by index) or
   /// at every kMortonInterval-th step (2-D/3-D; `step` is the step count, and a step is sorted
   /// once). Every permuted field of the registry follows, and `more(permute)` lets the caller
-  /// permute further per-particle std::vector<double> (the switch's history) with the same
-  /// permutation. Returns whether it re-ordered.
+  /// permute further per-particle std::vector<double> or std::vector<Vec<D>> (the switch's
+  /// history, the leapfrog's rates) with the same permutation. Returns whether it re-ordered.
   template <class MoreFields>
   bool sort(ParticleSet<D>& p, long step, MoreFields&& more) {
     const std::size_t nr = p.n_real;
@@ -61,7 +61,15 @@ class ParticleOrder {
         apply(field, scratch_flag_);
       }
     });
-    more([&](std::vector<double>& field) { apply(field, scratch_real_); });
+    more([&](auto& field) {
+      using T = typename std::decay_t<decltype(field)>::value_type;
+      if constexpr (std::is_same_v<T, Vec<D>>) {
+        apply(field, scratch_vec_);
+      } else {
+        static_assert(std::is_same_v<T, double>, "more(): fields of Vec<D> or double");
+        apply(field, scratch_real_);
+      }
+    });
     return true;
   }
 

@@ -4,7 +4,8 @@
 //   ghosts (ghosts.hpp) -> neighbour build -> density and h (density.hpp) -> recovery
 //   (primitive_pass.hpp) -> symmetric neighbours -> [first stage, switch: K
 //   (dissipation_switch.hpp)] -> forces (forces.hpp)
-// and the stages are combined by an SSP Runge–Kutta scheme (integrator.hpp) with the step size
+// and the stages are combined by an SSP Runge–Kutta scheme (integrator.hpp), or one such
+// evaluation per step drives a kick-drift-kick leapfrog (leapfrog_step), with the step size
 // limits of time_step.hpp.
 #include <algorithm>
 #include <cmath>
@@ -91,10 +92,14 @@ class Simulation {
              Metric metric = Metric{})
       : eos_(eos),
         params_(params),
-        rk_(make_runge_kutta(params.integrator)),
+        leapfrog_(is_leapfrog(params.integrator)),
+        rk_(leapfrog_ ? RungeKutta{} : make_runge_kutta(params.integrator)),
         metric_(metric),
         p_(std::move(initial)) {
-    if constexpr (curved) factors_.metric = &metric_points_.points();
+    if constexpr (curved) {
+      if (leapfrog_) throw InputError("the leapfrog integrator is built for flat space only");
+      factors_.metric = &metric_points_.points();
+    }
     factors_.flow_courant = params_.courant_speed == CourantSpeed::Flow;
     p_.n_real = p_.x.size();
     p_.resize(p_.n_real, with_omega, with_K);
@@ -131,6 +136,7 @@ class Simulation {
   /// Euler step of stage 1 keeps at least half of each particle's thermal excess
   /// eps - sqrt(1 + S^2); if a later stage still leaves the set, the step is redone at half size.
   double step(double dt_limit) {
+    if (leapfrog_) return leapfrog_step(dt_limit);
     wrap_periodic(p_, params_.domain);
     sort_real_particles();
     const std::size_t nr = p_.n_real;
@@ -153,19 +159,7 @@ class Simulation {
                                      params_.threads);
         if (k == 0) {
           if constexpr (with_K) switch_.record_signal_speeds(deriv_.vsig_min, nr);
-          const double dt_cfl =
-              courant_dt(p_, deriv_, params_.cfl, params_.threads, params_.courant_speed);
-          const double dt_adm = admissible_dt(p_, deriv_, params_.threads, metric_points_or_null());
-          dt = std::min({dt_cfl, dt_adm, dt_cap});
-          if (dt_adm < dt_cfl && dt_adm < dt_cap) ++counters_.admissibility_limited;
-          if (dt < params_.dt_min && dt < dt_limit) {
-            std::ostringstream msg;
-            msg << "time step collapsed to dt = " << dt << " at t = " << t_ << " (step " << steps_
-                << "): Courant limit " << dt_cfl << ", admissibility limit " << dt_adm
-                << (dt_adm < dt_cfl ? " (the thermal energy of some particle is nearly spent)"
-                                    : "");
-            throw NumericalError(msg.str());
-          }
+          dt = step_size(dt_cap, dt_limit);
         }
         const double a = rk_.a[static_cast<std::size_t>(k)];
         const double b = rk_.b[static_cast<std::size_t>(k)];
@@ -239,6 +233,104 @@ class Simulation {
 
  private:
   // ---------------------------------------------------------------------------------------------
+  /// The step size from the rates in deriv_: the Courant and admissibility limits and dt_cap; a
+  /// step below SolverParams::dt_min (and below dt_limit) stops the run with a diagnosis.
+  double step_size(double dt_cap, double dt_limit) {
+    const double dt_cfl =
+        courant_dt(p_, deriv_, params_.cfl, params_.threads, params_.courant_speed);
+    const double dt_adm = admissible_dt(p_, deriv_, params_.threads, metric_points_or_null());
+    const double dt = std::min({dt_cfl, dt_adm, dt_cap});
+    if (dt_adm < dt_cfl && dt_adm < dt_cap) ++counters_.admissibility_limited;
+    if (dt < params_.dt_min && dt < dt_limit) {
+      std::ostringstream msg;
+      msg << "time step collapsed to dt = " << dt << " at t = " << t_ << " (step " << steps_
+          << "): Courant limit " << dt_cfl << ", admissibility limit " << dt_adm
+          << (dt_adm < dt_cfl ? " (the thermal energy of some particle is nearly spent)" : "");
+      throw NumericalError(msg.str());
+    }
+    return dt;
+  }
+
+  /// One kick-drift-kick leapfrog step with one evaluation of the rates R = (dS/dt, deps/dt):
+  ///   S^{n+1/2} = S^n + dt/2 R^n                                  kick
+  ///   x^{n+1}   = x^n + dt v(S^{n+1/2}, eps^{n+1/2})               drift (v by the recovery)
+  ///   R^{n+1}   = R(x^{n+1}; S^n + dt R^n, eps^n + dt deps^n)      rates at the predicted state
+  ///   S^{n+1}   = S^{n+1/2} + dt/2 R^{n+1}                        kick
+  /// (likewise eps). R^{n+1} serves the next step's first kick. Each kick adds antisymmetric
+  /// pair terms times one dt, so sum nu S and sum nu eps are conserved as in the Runge–Kutta
+  /// schemes. The predicted state is a forward-Euler step, which the admissibility limit keeps
+  /// admissible, and so is the half kick (the mean of the two); the last kick is checked after
+  /// the rates are known, and the step redone at half size if it leaves the set.
+  /// The recovery of v takes N^n: v depends on S and eps alone when P/n is a function of u
+  /// alone (the ideal gas and Taub–Mathews: eps = gamma (1 + u) + (P/n)(gamma - 1/gamma)).
+  double leapfrog_step(double dt_limit) {
+    wrap_periodic(p_, params_.domain);
+    sort_real_particles();  // the rates of the last step follow the particles
+    const std::size_t nr = p_.n_real;
+    if (!rates_current_) {
+      prepare_stage(true, t_);
+      compute_derivatives<Physics>(p_, nb_, params_.dissipation, factors_, deriv_, params_.threads);
+      if constexpr (with_K) switch_.record_signal_speeds(deriv_.vsig_min, nr);
+      rates_current_ = true;
+    }
+    x0_.assign(p_.x.begin(), p_.x.begin() + static_cast<long>(nr));
+    s0_.assign(p_.S.begin(), p_.S.begin() + static_cast<long>(nr));
+    e0_.assign(p_.eps.begin(), p_.eps.begin() + static_cast<long>(nr));
+    s_half_.resize(nr);
+    e_half_.resize(nr);
+    const double dt_prev = dt_prev_;
+    double dt = step_size(dt_limit, dt_limit);
+    for (int attempt = 0;; ++attempt) {
+      const double half = 0.5 * dt;
+#pragma omp parallel for schedule(static) num_threads(params_.threads)
+      for (std::size_t i = 0; i < nr; ++i) {
+        s_half_[i] = s0_[i] + half * deriv_.dS[i];
+        e_half_[i] = e0_[i] + half * deriv_.deps[i];
+        p_.S[i] = s_half_[i];
+        p_.eps[i] = e_half_[i];
+      }
+      recover_primitives();  // v at the half step
+#pragma omp parallel for schedule(static) num_threads(params_.threads)
+      for (std::size_t i = 0; i < nr; ++i) {
+        p_.x[i] = x0_[i] + dt * p_.v[i];
+        p_.S[i] = s0_[i] + dt * deriv_.dS[i];
+        p_.eps[i] = e0_[i] + dt * deriv_.deps[i];
+      }
+      dt_prev_ = dt;  // the switch's rise and decay over this step (prepare_stage)
+      prepare_stage(true, t_ + dt);
+      compute_derivatives<Physics>(p_, nb_, params_.dissipation, factors_, deriv_next_,
+                                   params_.threads);
+      int outside = 0;
+#pragma omp parallel for schedule(static) num_threads(params_.threads) reduction(+ : outside)
+      for (std::size_t i = 0; i < nr; ++i) {
+        p_.S[i] = s_half_[i] + half * deriv_next_.dS[i];
+        p_.eps[i] = e_half_[i] + half * deriv_next_.deps[i];
+        if (!p_.frozen[i] &&
+            p_.eps[i] < std::sqrt(1.0 + p_.S[i].squaredNorm()) * (1.0 - kColdTolerance))
+          ++outside;
+      }
+      if (outside == 0) break;
+      ++counters_.rejected;
+      std::copy(x0_.begin(), x0_.end(), p_.x.begin());
+      std::copy(s0_.begin(), s0_.end(), p_.S.begin());
+      std::copy(e0_.begin(), e0_.end(), p_.eps.begin());
+      dt_prev_ = dt_prev;
+      dt *= 0.5;
+      if (attempt > 60) {
+        std::ostringstream msg;
+        msg << "step " << steps_ << " at t = " << t_ << ": no step size keeps the leapfrog's "
+            << "last kick admissible (last tried dt = " << dt << ")";
+        throw NumericalError(msg.str());
+      }
+    }
+    std::swap(deriv_, deriv_next_);
+    if constexpr (with_K) switch_.record_signal_speeds(deriv_.vsig_min, nr);
+    t_ += dt;
+    ++steps_;
+    check_finite();
+    return dt;
+  }
+
   void initialise_from_primitives() {
     // Density of the initial positions; frozen particles keep the N they were given.
     const std::vector<double> profile_density(p_.N.begin(),
@@ -253,6 +345,13 @@ class Simulation {
   void sort_real_particles() {
     const bool reordered = order_.sort(p_, steps_, [&](const auto& permute) {
       if constexpr (with_K) switch_.for_each_field(permute);
+      if (leapfrog_ && rates_current_) {
+        permute(deriv_.dS);
+        permute(deriv_.deps);
+        permute(deriv_.vsig_max);
+        permute(deriv_.vsig_min);
+        permute(deriv_.vsig_courant);
+      }
     });
     if (reordered) ++counters_.resorts;
   }
@@ -367,6 +466,7 @@ class Simulation {
 
   Eos eos_;
   SolverParams params_;
+  bool leapfrog_ = false;
   RungeKutta rk_;
   [[no_unique_address]] Metric metric_;
   MetricPoints<Metric, D> metric_points_;  ///< curved metric: at the particles (empty if flat)
@@ -375,6 +475,10 @@ class Simulation {
   GhostBuilder<D> ghosts_;
   ForceFactors<D> factors_;
   Derivatives<D> deriv_;
+  Derivatives<D> deriv_next_;   ///< leapfrog: the rates at the end of the step being taken
+  bool rates_current_ = false;  ///< leapfrog: deriv_ holds the rates of the present state
+  std::vector<V> s_half_;
+  std::vector<double> e_half_;
   [[no_unique_address]] std::conditional_t<with_K, DissipationSwitch<Physics>, std::monostate>
       switch_;
   std::vector<V> x0_;
