@@ -47,9 +47,16 @@ class TreeNeighbours {
     perm_.resize(count);
     std::iota(perm_.begin(), perm_.end(), std::uint32_t{0});
     xp_.resize(count);
-    nodes_.clear();
-    if (count > 0) split(x, 0, static_cast<std::uint32_t>(count));
+    // The node layout follows from the subtree sizes alone (node_count), so the two halves of a
+    // split can be built concurrently into their own places: the same tree for any thread count.
+    nodes_.assign(count > 0 ? node_count(static_cast<std::uint32_t>(count)) : 0, Node{});
+    if (count > 0) {
+#pragma omp parallel num_threads(std::max(1, threads))
+#pragma omp single
+      split(x, 0, static_cast<std::uint32_t>(count), 0, 0);
+    }
     rank_.resize(count);
+#pragma omp parallel for schedule(static) num_threads(std::max(1, threads))
     for (std::size_t k = 0; k < count; ++k) {
       xp_[k] = x[perm_[k]];
       rank_[perm_[k]] = static_cast<std::uint32_t>(k);
@@ -108,16 +115,20 @@ class TreeNeighbours {
   void build_symmetric(const std::vector<double>& radius, std::size_t listed, int threads = 1) {
     list_radius_.assign(radius.begin(), radius.begin() + static_cast<std::ptrdiff_t>(perm_.size()));
     listed_ = listed;
-    // Largest radius below each node; nodes are in depth-first order, children after parents.
+    // Largest radius below each node: the leaves in parallel, then the inner nodes from the
+    // last to the first (depth-first order: children after parents).
+    const int t_count = std::max(1, threads);
+#pragma omp parallel for schedule(static) num_threads(t_count)
+    for (std::size_t m = 0; m < nodes_.size(); ++m) {
+      Node& node = nodes_[m];
+      if (node.right != 0) continue;
+      double r = 0.0;
+      for (std::uint32_t k = node.begin; k < node.end; ++k) r = std::max(r, radius[perm_[k]]);
+      node.rmax = r;
+    }
     for (std::size_t m = nodes_.size(); m-- > 0;) {
       Node& node = nodes_[m];
-      if (node.right == 0) {
-        double r = 0.0;
-        for (std::uint32_t k = node.begin; k < node.end; ++k) r = std::max(r, radius[perm_[k]]);
-        node.rmax = r;
-      } else {
-        node.rmax = std::max(nodes_[m + 1].rmax, nodes_[node.right].rmax);
-      }
+      if (node.right != 0) node.rmax = std::max(nodes_[m + 1].rmax, nodes_[node.right].rmax);
     }
     // One traversal per leaf, not per particle: the leaf's box opens every node within the
     // largest radius of either side, and each listed particle of the leaf then takes, from
@@ -127,23 +138,27 @@ class TreeNeighbours {
     for (std::size_t m = 0; m < nodes_.size(); ++m) {
       if (nodes_[m].right == 0) leaves_.push_back(static_cast<std::uint32_t>(m));
     }
-    const int t_count = std::max(1, threads);
     buffers_.resize(static_cast<std::size_t>(t_count));
     candidates_.resize(static_cast<std::size_t>(t_count));
     row_start_.resize(listed);
     row_thread_.resize(listed);
     row_count_.assign(listed, 0);
     const std::size_t n_leaves = leaves_.size();
-    const std::size_t chunk =
-        (n_leaves + static_cast<std::size_t>(t_count) - 1) / static_cast<std::size_t>(t_count);
-#pragma omp parallel for schedule(static, 1) num_threads(t_count)
-    for (int t = 0; t < t_count; ++t) {
+    // Leaves are handed out in small chunks as threads come free (the work per leaf varies with
+    // the density); each row goes to the buffer of the thread that made it, and its content
+    // does not depend on which thread that was.
+#pragma omp parallel num_threads(t_count)
+    {
+#ifdef _OPENMP
+      const int t = omp_get_thread_num();
+#else
+      const int t = 0;
+#endif
       std::vector<std::uint32_t>& buf = buffers_[static_cast<std::size_t>(t)];
       std::vector<std::uint32_t>& cand = candidates_[static_cast<std::size_t>(t)];
       buf.clear();
-      const std::size_t lo = std::min(n_leaves, static_cast<std::size_t>(t) * chunk);
-      const std::size_t hi = std::min(n_leaves, lo + chunk);
-      for (std::size_t l = lo; l < hi; ++l) {
+#pragma omp for schedule(dynamic, 16)
+      for (std::size_t l = 0; l < n_leaves; ++l) {
         const Node& leaf = nodes_[leaves_[l]];
         double r_group = 0.0;
         bool any = false;
@@ -237,9 +252,17 @@ class TreeNeighbours {
     return buffers_[row_thread_[i]].data() + row_start_[i];
   }
 
-  void split(const std::vector<Vec<D>>& x, std::uint32_t begin, std::uint32_t end) {
-    const std::size_t me = nodes_.size();
-    nodes_.push_back(Node{});
+  /// Nodes of the subtree over n particles: a leaf at most kLeafSize, else the node and the
+  /// subtrees of n/2 and n - n/2 (split's rule).
+  static std::uint32_t node_count(std::uint32_t n) {
+    if (n <= kLeafSize) return 1;
+    return 1 + node_count(n / 2) + node_count(n - n / 2);
+  }
+
+  /// Builds the subtree of perm_[begin, end) into nodes_[me], its first child at me + 1, the
+  /// second after the first's subtree. Large halves become OpenMP tasks (in a parallel region).
+  void split(const std::vector<Vec<D>>& x, std::uint32_t begin, std::uint32_t end, std::size_t me,
+             int depth) {
     Vec<D> lo = x[perm_[begin]];
     Vec<D> hi = lo;
     for (std::uint32_t k = begin + 1; k < end; ++k) {
@@ -258,10 +281,20 @@ class TreeNeighbours {
                      [&](std::uint32_t a, std::uint32_t b) {
                        return x[a][axis] < x[b][axis] || (x[a][axis] == x[b][axis] && a < b);
                      });
-    split(x, begin, mid);
-    nodes_[me].right = static_cast<std::uint32_t>(nodes_.size());
-    split(x, mid, end);
+    const std::size_t right = me + 1 + node_count(mid - begin);
+    nodes_[me].right = static_cast<std::uint32_t>(right);
+    if (depth < kTaskDepth && end - begin >= kTaskMinimum) {
+#pragma omp task firstprivate(begin, mid, me, depth) shared(x)
+      split(x, begin, mid, me + 1, depth + 1);
+      split(x, mid, end, right, depth + 1);
+#pragma omp taskwait
+    } else {
+      split(x, begin, mid, me + 1, depth + 1);
+      split(x, mid, end, right, depth + 1);
+    }
   }
+  static constexpr int kTaskDepth = 6;                 ///< up to 64 concurrent subtrees
+  static constexpr std::uint32_t kTaskMinimum = 8192;  ///< smaller subtrees are built in place
 
   static double box_box_distance2(const Node& a, const Node& b) {
     double d2 = 0.0;
