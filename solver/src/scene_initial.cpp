@@ -139,6 +139,8 @@ void read_initial(Scene& s, const Reader& r) {
   if (in.type == "test_particle") {
     require(in.particles >= 1, r, "initial.particles",
             "is the divisor of time.dt for test particles: must be >= 1");
+    require(s.integrator != "leapfrog", r, "time.integrator",
+            "'leapfrog' needs SPH particles; test particles take euler, rk2 or rk3");
   } else {
     require(in.particles >= 2, r, "initial.particles", "must be >= 2");
   }

@@ -277,11 +277,14 @@ TEST(Simulation, TwoAndThreeDimensionsRunTheSameLoops) {
 // Cold gas (P = 1e-10) next to a pressure of 1e10: the first Euler stages would leave the
 // admissible set eps >= sqrt(1 + S^2); the admissibility limit and step halving keep every state
 // physical, with no floor needed.
-TEST(Simulation, ColdGasNextToExtremePressureStaysAdmissible) {
+class ColdGasNextToExtremePressure : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ColdGasNextToExtremePressure, StaysAdmissible) {
   ParticleSet<1> p = lattice_1d(40, 0.0, 1.0, 1.0, 1e-10, 1.0);
   for (std::size_t i = 0; i < 20; ++i) p.P[i] = 1e10;
-  Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0},
-                             params_1d(BoundaryKind::Wall, BoundaryKind::Wall), std::move(p));
+  SolverParams s = params_1d(BoundaryKind::Wall, BoundaryKind::Wall);
+  s.integrator = GetParam();
+  Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0}, s, std::move(p));
   for (int k = 0; k < 40; ++k) sim.step(1.0);
   for (std::size_t i = 0; i < 40; ++i) {
     EXPECT_TRUE(std::isfinite(sim.particles().eps[i]));
@@ -292,6 +295,9 @@ TEST(Simulation, ColdGasNextToExtremePressureStaysAdmissible) {
   EXPECT_GT(sim.counters().admissibility_limited + sim.counters().rejected, 0);
   EXPECT_EQ(sim.counters().cold_floor, 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Integrators, ColdGasNextToExtremePressure,
+                         ::testing::Values("rk3", "leapfrog"));
 
 TEST(Simulation, UnphysicalInitialStateIsRejectedNamingTheParticle) {
   ParticleSet<1> p = lattice_1d(20, 0.0, 1.0, 1.0, 1.0, 1.0);

@@ -19,14 +19,16 @@ struct RungeKutta {
   std::array<double, 3> b{};  ///< weight of the Euler step from the previous stage
 };
 
-/// The integrator names a scene may give (time.integrator).
+/// Whether time.integrator names the leapfrog (Simulation::leapfrog_step); the other names are
+/// the Runge–Kutta schemes below.
 inline bool is_leapfrog(const std::string& name) { return name == "leapfrog"; }
 
 inline RungeKutta make_runge_kutta(const std::string& name) {
   if (name == "euler") return {"euler", 1, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};
   if (name == "rk2") return {"rk2", 2, {0.0, 0.5, 0.0}, {1.0, 0.5, 0.0}};
   if (name == "rk3") return {"rk3", 3, {0.0, 0.75, 1.0 / 3.0}, {1.0, 0.25, 2.0 / 3.0}};
-  throw InputError("unknown integrator '" + name + "' (known: euler, rk2, rk3)");
+  throw InputError("unknown integrator '" + name +
+                   "' (known: euler, rk2, rk3; the leapfrog is for SPH particles only)");
 }
 
 }  // namespace relsph::solver
