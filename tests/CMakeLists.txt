@@ -36,6 +36,7 @@ add_executable(relsph_solver_tests
   unit/solver/test_scene.cpp
   unit/solver/test_simulation.cpp
   unit/solver/test_leapfrog.cpp
+  unit/solver/test_block_steps.cpp
   unit/solver/test_time_step.cpp)
 target_link_libraries(relsph_solver_tests PRIVATE relsph::solver GTest::gtest_main relsph_warnings)
 target_compile_definitions(relsph_solver_tests PRIVATE RELSPH_SCENE_DIR="${PROJECT_SOURCE_DIR}/verification/scenes")

@@ -49,6 +49,8 @@ const Schema& scene_schema() {
                               {"reconstruction", string()},
                               {"reconstruction_mach", number()}});
     s["time"] = table({{"integrator", string()},
+                       {"block_levels", integer()},
+                       {"block_cfl", number()},
                        {"courant_speed", string()},
                        {"cfl", number()},
                        {"t_end", number()},

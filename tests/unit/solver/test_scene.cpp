@@ -145,6 +145,28 @@ TEST(Scene, LeapfrogIsAcceptedInFlatSpaceOnly) {
   EXPECT_NE(u.find("leapfrog"), std::string::npos) << u;  // the known names are listed
 }
 
+// Block time steps: only with the leapfrog, levels in [0, 20], and their Courant number within
+// (0, time.cfl]; each error names its key.
+TEST(Scene, BlockStepsNeedTheLeapfrogAndValidLevels) {
+  const std::string lf = "time.integrator=\"leapfrog\"";
+  const Scene s =
+      parse_scene(kScene, "scene.toml", {lf, "time.block_levels=3", "time.block_cfl=0.1"});
+  EXPECT_EQ(s.block_levels, 3);
+  EXPECT_EQ(s.block_cfl, 0.1);
+  EXPECT_EQ(parse_scene(kScene, "scene.toml", {lf}).block_levels, -1);
+  const std::string rk = error_of(kScene, {"time.block_levels=3"});
+  EXPECT_NE(rk.find("time.block_levels"), std::string::npos) << rk;
+  EXPECT_NE(rk.find("leapfrog"), std::string::npos) << rk;
+  const std::string range = error_of(kScene, {lf, "time.block_levels=21"});
+  EXPECT_NE(range.find("[0, 20]"), std::string::npos) << range;
+  EXPECT_NE(error_of(kScene, {lf, "time.block_levels=-1"}).find("time.block_levels"),
+            std::string::npos);
+  const std::string alone = error_of(kScene, {lf, "time.block_cfl=0.1"});
+  EXPECT_NE(alone.find("time.block_cfl"), std::string::npos) << alone;
+  const std::string above = error_of(kScene, {lf, "time.block_levels=2", "time.block_cfl=9"});
+  EXPECT_NE(above.find("time.block_cfl"), std::string::npos) << above;
+}
+
 TEST(Scene, OverridesApplyAndUnknownOverridesFail) {
   const Scene s =
       parse_scene(kScene, "scene.toml", {"physics.kernel=wendland-c2", "initial.particles=64"});

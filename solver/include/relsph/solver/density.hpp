@@ -34,10 +34,12 @@ inline constexpr double kCandidateSlack = 1.2;
 
 /// `ranges` (one per particle, may be null; backends whose candidates can be kept only)
 /// receives each real particle's candidates, a superset of its kernel support, for reuse by the
-/// symmetric neighbour search.
+/// symmetric neighbour search. With `due`, only the selected particles are solved (the others keep
+/// their h, N and Omega).
 template <class Kernel, int D, bool GradH, class Nb>
 DensityStats solve_density(ParticleSet<D>& p, const Nb& nb, double eta, int threads,
-                           std::vector<typename Nb::Candidates>* ranges = nullptr) {
+                           std::vector<typename Nb::Candidates>* ranges = nullptr,
+                           const ParticleMask* due = nullptr) {
   using Ops = KernelOps<Kernel, D>;
   using Candidates = typename Nb::Candidates;
   const std::size_t nr = p.n_real;
@@ -47,7 +49,7 @@ DensityStats solve_density(ParticleSet<D>& p, const Nb& nb, double eta, int thre
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : total_iterations)
   for (std::size_t a = 0; a < nr; ++a) {
     const int slot = thread_slot();
-    if (p.frozen[a]) continue;
+    if (p.frozen[a] || !selected(due, a)) continue;
     const Vec<D> xa = p.x[a];
     const double nu_a = p.nu[a];
     double h = p.h[a];

@@ -58,11 +58,12 @@ inline double entropy_rate(double n0, double u0, double p0, double n1, double u1
   return std::abs(dq) / u * tau / dt;
 }
 
-/// Velocity divergence and |grad N|, |grad P| of every real particle (gradient_pair).
+/// Velocity divergence and |grad N|, |grad P| of every real particle (gradient_pair), or of the
+/// `due` ones.
 template <class Physics, class Nb>
 void compute_gradients(const ParticleSet<Physics::D>& p, const Nb& nb, std::vector<double>& div_v,
                        std::vector<double>& grad_n_norm, std::vector<double>& grad_p_norm,
-                       int threads) {
+                       int threads, const ParticleMask* due = nullptr) {
   constexpr int D = Physics::D;
   using Kernel = typename Physics::Kernel;
   using Ops = KernelOps<Kernel, D>;
@@ -72,6 +73,7 @@ void compute_gradients(const ParticleSet<Physics::D>& p, const Nb& nb, std::vect
   grad_p_norm.resize(nr);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t a = 0; a < nr; ++a) {
+    if (!selected(due, a)) continue;
     const double ha = p.h[a];
     const double hinv = 1.0 / ha;
     GradientSums<D> g;
@@ -90,15 +92,17 @@ void compute_gradients(const ParticleSet<Physics::D>& p, const Nb& nb, std::vect
   }
 }
 
-/// The noise indicator of every real particle (noise_pair).
+/// The noise indicator of every real particle (noise_pair), or of the `active` ones.
 template <class Physics, class Nb>
 void compute_noise(const ParticleSet<Physics::D>& p, const Nb& nb, const std::vector<double>& div_v,
-                   const DissipationParams& diss, std::vector<double>& noise, int threads) {
+                   const DissipationParams& diss, std::vector<double>& noise, int threads,
+                   const ParticleMask* active = nullptr) {
   constexpr int D = Physics::D;
   const std::size_t nr = p.n_real;
   noise.resize(nr);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t a = 0; a < nr; ++a) {
+    if (!selected(active, a)) continue;
     const double ha = p.h[a];
     double s1 = 0.0;
     double s2 = 0.0;
@@ -132,25 +136,30 @@ class DissipationSwitch {
       f(*field);
   }
 
-  /// Decays K over the last step `dt_prev` (0 at the start) and raises it to K_des.
+  /// Decays K over the last step `dt_prev` (0 at the start) and raises it to K_des. Block time
+  /// steps: only the `active` particles, each over its own last step `elapsed[i]`, from the
+  /// gradients of the `due` ones (the active ones and their neighbours).
   template <class Nb>
-  void update(ParticleSet<D>& p, const Nb& nb, const DissipationParams& d, double dt_prev,
-              int threads) {
+  void update(ParticleSet<D>& p, const Nb& nb, const DissipationParams& d, double dt_last,
+              int threads, const BlockMasks* block = nullptr) {
+    const ParticleMask* due = block ? block->due : nullptr;
+    const ParticleMask* active = block ? block->active : nullptr;
     const std::size_t nr = p.n_real;
     if (d.entropy_trigger && n_prev_.size() < nr) {
       throw std::logic_error(
           "DissipationSwitch::update: the entropy trigger is on, but reset() was told it is off");
     }
-    compute_gradients<Physics>(p, nb, div_, grad_n_, grad_p_, threads);
+    compute_gradients<Physics>(p, nb, div_, grad_n_, grad_p_, threads, due);
     for (std::size_t g = nr; g < p.size(); ++g) div_[g] = div_[p.source[g]];
     if (d.noise_trigger) {
-      compute_noise<Physics>(p, nb, div_, d, noise_, threads);
+      compute_noise<Physics>(p, nb, div_, d, noise_, threads, active);
     } else {
       noise_.assign(nr, 0.0);
     }
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t i = 0; i < nr; ++i) {
-      if (p.frozen[i]) continue;
+      if (p.frozen[i] || !selected(active, i)) continue;
+      const double dt_prev = block ? (*block->elapsed)[i] : dt_last;
       if (dt_prev > 0.0 && vsig_min_[i] > 0.0) {
         const double tau = d.decay * p.h[i] / vsig_min_[i];
         p.K[i] = d.K_min + (p.K[i] - d.K_min) * std::exp(-dt_prev / tau);
@@ -177,9 +186,12 @@ class DissipationSwitch {
     for (std::size_t g = nr; g < p.size(); ++g) p.K[g] = p.K[p.source[g]];
   }
 
-  /// Records each real particle's smallest pair signal speed of this step (the decay time).
-  void record_signal_speeds(const std::vector<double>& vsig_min, std::size_t n_real) {
-    for (std::size_t i = 0; i < n_real; ++i) vsig_min_[i] = vsig_min[i];
+  /// Records each real particle's (or each `active` one's) smallest pair signal speed of this
+  /// step (the decay time).
+  void record_signal_speeds(const std::vector<double>& vsig_min, std::size_t n_real,
+                            const ParticleMask* active = nullptr) {
+    for (std::size_t i = 0; i < n_real; ++i)
+      if (selected(active, i)) vsig_min_[i] = vsig_min[i];
   }
 
  private:

@@ -35,10 +35,10 @@ struct Derivatives {
 
 /// Per-particle factors of the pair terms, once per stage rather than once per pair: 1/h,
 /// sigma/h^(D+1), P/(N^2 Omega) and, in 1-D, the extreme signal speed (even in v_par, since the
-/// line of sight is ±x).
+/// line of sight is ±x). With `due`, only the selected real particles (and every ghost).
 template <class Physics>
 void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors<Physics::D>& f,
-                           int threads) {
+                           int threads, const ParticleMask* due = nullptr) {
   constexpr int D = Physics::D;
   using Ops = KernelOps<typename Physics::Kernel, D>;
   const std::size_t total = p.size();
@@ -54,6 +54,7 @@ void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors<Physic
   }
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < total; ++i) {
+    if (i < p.n_real && !selected(due, i)) continue;
     const double hinv = 1.0 / p.h[i];
     f.hinv[i] = hinv;
     f.grad_norm[i] = Ops::norm(hinv) * hinv;
@@ -97,21 +98,26 @@ void add_metric_source(const ParticleSet<Physics::D>& p, const LocalMetric<Physi
   }
 }
 
+/// The rates of every real particle; with masks (block time steps), of the `active` ones only,
+/// from the factors and slopes of the `due` ones (a superset holding the active particles'
+/// neighbours); the other entries of `out` are left as they were.
 template <class Physics, class Nb>
 void compute_derivatives(const ParticleSet<Physics::D>& p, const Nb& nb,
                          const DissipationParams& diss, ForceFactors<Physics::D>& factors,
-                         Derivatives<Physics::D>& out, int threads) {
+                         Derivatives<Physics::D>& out, int threads,
+                         const ParticleMask* due = nullptr, const ParticleMask* active = nullptr) {
   constexpr int D = Physics::D;
   const std::size_t nr = p.n_real;
   out.resize(nr);
-  compute_force_factors<Physics>(p, factors, threads);
+  compute_force_factors<Physics>(p, factors, threads, due);
   if constexpr (Physics::Dissipation::enabled) {
     if (diss.reconstruction != SlopeLimiter::None)
       compute_momentum_slopes<typename Physics::Kernel, D>(p, nb, Physics::Dissipation::evolves,
-                                                           factors.slopes, threads);
+                                                           factors.slopes, threads, due);
   }
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t a = 0; a < nr; ++a) {
+    if (!selected(active, a)) continue;
     const ForceSelf<D> self = make_force_self(p, factors, a);
     ForceSums<D> sum;
     nb.for_each_symmetric(

@@ -24,8 +24,9 @@ class ParticleOrder {
   /// Re-orders the real particles of p if they are out of order (1-D, ties broken by index) or
   /// at every kMortonInterval-th step (2-D/3-D; `step` is the step count, and a step is sorted
   /// once). Every permuted field of the registry follows, and `more(permute)` lets the caller
-  /// permute further per-particle std::vector<double> or std::vector<Vec<D>> (the switch's
-  /// history, the leapfrog's rates) with the same permutation. Returns whether it re-ordered.
+  /// permute further per-particle vectors of double, Vec<D>, int64 or uint8 (the switch's
+  /// history, the leapfrog's rates, the block schedule) with the same permutation. Returns whether
+  /// it re-ordered.
   template <class MoreFields>
   bool sort(ParticleSet<D>& p, long step, MoreFields&& more) {
     const std::size_t nr = p.n_real;
@@ -65,8 +66,12 @@ class ParticleOrder {
       using T = typename std::decay_t<decltype(field)>::value_type;
       if constexpr (std::is_same_v<T, Vec<D>>) {
         apply(field, scratch_vec_);
+      } else if constexpr (std::is_same_v<T, std::int64_t>) {
+        apply(field, scratch_id_);
+      } else if constexpr (std::is_same_v<T, std::uint8_t>) {
+        apply(field, scratch_flag_);
       } else {
-        static_assert(std::is_same_v<T, double>, "more(): fields of Vec<D> or double");
+        static_assert(std::is_same_v<T, double>, "more(): fields of Vec<D>, double, int64, uint8");
         apply(field, scratch_real_);
       }
     });

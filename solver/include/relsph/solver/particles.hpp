@@ -36,6 +36,22 @@ struct FieldInfo {
   bool output;        ///< written to the HDF5 files
 };
 
+/// A selection of particles (1: selected), indexed like the real particles: the block time steps
+/// (block_schedule.hpp) update only the particles that take part in an event. Null selects all.
+using ParticleMask = std::vector<std::uint8_t>;
+inline bool selected(const ParticleMask* mask, std::size_t i) {
+  return mask == nullptr || (*mask)[i] != 0;
+}
+
+/// What a block-step event updates: the `due` particles' density, primitives and gradients (the
+/// active ones and their neighbours), the `active` ones' rates and switch, each over its own last
+/// step `elapsed[i]`.
+struct BlockMasks {
+  const ParticleMask* due = nullptr;
+  const ParticleMask* active = nullptr;
+  const std::vector<double>* elapsed = nullptr;
+};
+
 template <int D>
 struct ParticleSet {
   using V = Vec<D>;

@@ -83,11 +83,13 @@ void conserved_from_primitives(const typename Physics::Eos& eos, ParticleSet<Phy
 
 /// The primitives of every real, unfrozen particle from (N, S, eps) (curved metrics: the flat
 /// recovery on the Eulerian variables, metric_terms.hpp). A failed recovery stops the run with
-/// a NumericalError naming the particle, its state and (t, step).
+/// a NumericalError naming the particle, its state and (t, step). With `due`, only the selected
+/// particles.
 template <class Physics>
 RecoveryTally recover_primitives(const typename Physics::Eos& eos, ParticleSet<Physics::D>& p,
                                  const std::vector<LocalMetric<Physics::D>>& metric_points,
-                                 int threads, double t, long step) {
+                                 int threads, double t, long step,
+                                 const ParticleMask* due = nullptr) {
   constexpr int D = Physics::D;
   using Metric = typename Physics::Metric;
   constexpr bool curved = !Metric::is_flat;
@@ -99,7 +101,7 @@ RecoveryTally recover_primitives(const typename Physics::Eos& eos, ParticleSet<P
 #pragma omp parallel for schedule(static) num_threads(threads) \
     reduction(+ : iterations, floors, count)
   for (std::size_t i = 0; i < nr; ++i) {
-    if (p.frozen[i]) continue;
+    if (p.frozen[i] || !selected(due, i)) continue;
     double N = p.N[i];
     double S2 = 0.0;
     double eps = p.eps[i];

@@ -108,12 +108,14 @@ inline void momentum_slope_pair(const ParticleSet<D>& p, std::size_t a, double h
 /// for the pass.
 template <class Kernel, int D, class Nb>
 void compute_momentum_slopes(const ParticleSet<D>& p, const Nb& nb, bool switched,
-                             std::vector<SlopeMatrix<D>>& slopes, int threads) {
+                             std::vector<SlopeMatrix<D>>& slopes, int threads,
+                             const ParticleMask* due = nullptr) {
   using Ops = KernelOps<Kernel, D>;
   const std::size_t nr = p.n_real;
   slopes.resize(p.size());
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t a = 0; a < nr; ++a) {
+    if (!selected(due, a)) continue;
     if (switched) {
       bool used = p.K[a] > 0.0;
       if (!used) nb.for_each_symmetric(a, [&](std::size_t b) { used = used || p.K[b] > 0.0; });

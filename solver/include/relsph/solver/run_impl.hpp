@@ -258,9 +258,12 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
       r.steps = sim.steps();
       r.time = sim.time();
       r.wall_seconds = wall;
-      r.particle_updates_per_second =
-          wall > 0.0 ? static_cast<double>(real_particles) * static_cast<double>(r.steps) / wall
-                     : 0.0;
+      // Block time steps: the particle steps taken (an event advances only some particles).
+      const double updates =
+          sim.counters().particle_steps > 0
+              ? static_cast<double>(sim.counters().particle_steps)
+              : static_cast<double>(real_particles) * static_cast<double>(r.steps);
+      r.particle_updates_per_second = wall > 0.0 ? updates / wall : 0.0;
       r.drift_baryons = relative_drift(t1.baryons, t0.baryons, t0.baryons);
       // Momentum: the norm of the change of the vector sum nu S, relative to the energy.
       r.drift_momentum = (t1.momentum - t0.momentum).norm() /
@@ -298,12 +301,14 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
             {"cold_floor", r.counters.cold_floor},
             {"resorts", r.counters.resorts},
             {"admissibility_limited_steps", r.counters.admissibility_limited},
-            {"rejected_steps", r.counters.rejected}}},
+            {"rejected_steps", r.counters.rejected},
+            {"particle_steps", r.counters.particle_steps}}},
           {"physics",
            {{"configuration", configuration_key(D, scene.kernel, scene.eos, scene.dissipation,
                                                 scene.grad_h, scene.metric.type)},
             {"metric", scene.metric.type},
             {"integrator", scene.integrator},
+            {"block_levels", scene.block_levels},
             {"cfl", scene.cfl},
             {"courant_speed", scene.courant_speed},
             {"eta", scene.eta}}}};

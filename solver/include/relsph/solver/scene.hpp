@@ -165,6 +165,9 @@ struct Scene {
   double K_initial = 0.0;
 
   std::string integrator = "rk3";
+  /// The leapfrog's individual time steps (SolverParams::block_levels; -1: absent, one step).
+  int block_levels = -1;
+  double block_cfl = 0.0;  ///< SolverParams::block_cfl (0: time.cfl)
   /// The signal speed of the Courant limit: "lab" (R10) or "flow" (time_step.hpp).
   std::string courant_speed = "lab";
   double cfl = 0.3;

@@ -18,6 +18,8 @@ inline SolverParams solver_params(const Scene& scene, int threads, long count = 
   params.cfl = scene.cfl;
   params.courant_speed = scene.courant_speed == "flow" ? CourantSpeed::Flow : CourantSpeed::Lab;
   params.integrator = scene.integrator;
+  params.block_levels = scene.block_levels;
+  params.block_cfl = scene.block_cfl;
   params.dissipation = scene.dissipation_params;
   params.domain = domain_at_resolution(scene, count > 0 ? count : scene.initial.particles);
   params.threads = threads;

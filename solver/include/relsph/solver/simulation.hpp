@@ -6,17 +6,21 @@
 //   (dissipation_switch.hpp)] -> forces (forces.hpp)
 // and the stages are combined by an SSP Runge–Kutta scheme (integrator.hpp), or one such
 // evaluation per step drives a kick-drift-kick leapfrog (leapfrog_step), with the step size
-// limits of time_step.hpp.
+// limits of time_step.hpp; or the leapfrog takes individual (block) time steps
+// (block_leapfrog.hpp, on the schedule of block_schedule.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <variant>
 #include <vector>
 
+#include "relsph/solver/block_schedule.hpp"
 #include "relsph/solver/density.hpp"
 #include "relsph/solver/dissipation_switch.hpp"
 #include "relsph/solver/errors.hpp"
@@ -42,6 +46,15 @@ struct SolverParams {
   double cfl = 0.3;
   CourantSpeed courant_speed = CourantSpeed::Lab;  ///< time_step.hpp
   std::string integrator = "rk3";
+  /// The leapfrog's individual time steps: up to 2^block_levels between the longest and the
+  /// shortest step of a cycle (block_leapfrog.hpp); -1: one step for all. 0 runs the block
+  /// scheduler on a single rung, the same steps as -1 (a test of the scheduler).
+  int block_levels = -1;
+  /// Block time steps: the Courant number of the particles whose own limit is longer than the
+  /// cycle's shortest step (0: cfl). The leapfrog's error in smooth flow grows with the Courant
+  /// number, so that those particles, which the one-step leapfrog takes at the shortest step,
+  /// keep part of that accuracy (block_leapfrog.hpp).
+  double block_cfl = 0.0;
   DissipationParams dissipation;
   Domain domain;
   int threads = 1;
@@ -61,7 +74,8 @@ struct RunCounters {
   long cold_floor = 0;  ///< recoveries that found the state at the cold limit (P set to 0)
   long resorts = 0;     ///< steps at which particles changed order along x
   long admissibility_limited = 0;  ///< steps whose size the admissibility limit set
-  long rejected = 0;  ///< steps redone with half the size (a stage left the admissible set)
+  long rejected = 0;        ///< steps redone with half the size (a stage left the admissible set)
+  long particle_steps = 0;  ///< block time steps: the particle steps completed (else 0)
 };
 
 template <int D>
@@ -93,11 +107,17 @@ class Simulation {
       : eos_(eos),
         params_(params),
         leapfrog_(is_leapfrog(params.integrator)),
+        block_(leapfrog_ && params.block_levels >= 0),
         rk_(leapfrog_ ? RungeKutta{} : make_runge_kutta(params.integrator)),
         metric_(metric),
         p_(std::move(initial)) {
     if constexpr (curved) {
       if (leapfrog_) throw InputError("the leapfrog integrator is built for flat space only");
+    }
+    if (params.block_levels >= 0 && !leapfrog_) {
+      throw InputError("block time steps (time.block_levels) need the leapfrog integrator");
+    }
+    if constexpr (curved) {
       factors_.metric = &metric_points_.points();
     }
     factors_.flow_courant = params_.courant_speed == CourantSpeed::Flow;
@@ -117,6 +137,8 @@ class Simulation {
   long steps() const { return steps_; }
   const RunCounters& counters() const { return counters_; }
   double last_dt() const { return dt_prev_; }
+  /// Every particle at time(): always, except between the events of a block-step cycle.
+  bool synchronised() const { return !in_cycle_; }
 
   Totals<D> totals() const {
     Totals<D> t;
@@ -136,6 +158,7 @@ class Simulation {
   /// Euler step of stage 1 keeps at least half of each particle's thermal excess
   /// eps - sqrt(1 + S^2); if a later stage still leaves the set, the step is redone at half size.
   double step(double dt_limit) {
+    if (block_) return block_leapfrog_step(dt_limit);
     if (leapfrog_) return leapfrog_step(dt_limit);
     wrap_periodic(p_, params_.domain);
     sort_real_particles();
@@ -213,8 +236,10 @@ class Simulation {
     return dt;
   }
 
-  /// Brings density and primitives up to date with the current state (for output).
+  /// Brings density and primitives up to date with the current state (for output). With block
+  /// time steps only between cycles, where every particle is synchronised.
   void synchronise() {
+    require_synchronised("synchronise");
     wrap_periodic(p_, params_.domain);
     sort_real_particles();
     prepare_stage(false, t_);
@@ -224,6 +249,7 @@ class Simulation {
   /// date, as the first stage of a step would): for tests that compare them with a brute-force
   /// pair sum. particles() then includes the ghosts of this stage.
   const Derivatives<D>& evaluate_rates() {
+    require_synchronised("evaluate_rates");
     wrap_periodic(p_, params_.domain);
     sort_real_particles();
     prepare_stage(false, t_);
@@ -374,6 +400,13 @@ class Simulation {
         permute(deriv_.vsig_min);
         permute(deriv_.vsig_courant);
       }
+      if (block_ && in_cycle_) {
+        for (auto* f : {&x0_, &s0_, &s_half_, &v_drift_}) permute(*f);
+        for (auto* f : {&e0_, &e_half_}) permute(*f);
+        permute(active_);
+        permute(due_);
+        schedule_.for_each_field(permute);
+      }
     });
     if (reordered) ++counters_.resorts;
   }
@@ -386,7 +419,7 @@ class Simulation {
 
   // Ghosts depend on h (their reach) and h on the ghosts (the density sums): the ghosts are made
   // with a margin over the reach of the previous h, and made again, wider, if the new h needs it.
-  void prepare_density() {
+  void prepare_density(const ParticleMask* due = nullptr) {
     Reach have = reach();
     for (int attempt = 0;; ++attempt) {
       const double margin = 1.25 * (1 << attempt);
@@ -410,7 +443,7 @@ class Simulation {
         ranges_.assign(p_.size(), typename Neighbours<D>::Candidates{});
       const DensityStats stats = solve_density<Kernel, D, Physics::grad_h>(
           p_, nb_, params_.eta, params_.threads,
-          Neighbours<D>::reuses_candidates ? &ranges_ : nullptr);
+          Neighbours<D>::reuses_candidates ? &ranges_ : nullptr, due);
       counters_.density_iterations += stats.iterations;
       const Reach need = reach();
       check_support_fits_period(p_, params_.domain, Kernel::support, t_, steps_ == 0);
@@ -428,24 +461,28 @@ class Simulation {
     GhostBuilder<D>::copy_from_sources(p_, GhostCopy::Density);
   }
 
-  void recover_primitives() {
+  void recover_primitives(const ParticleMask* due = nullptr) {
     const RecoveryTally tally = solver::recover_primitives<Physics>(
-        eos_, p_, metric_points_.points(), params_.threads, t_, steps_);
+        eos_, p_, metric_points_.points(), params_.threads, t_, steps_, due);
     counters_.recovery_iterations += tally.iterations;
     counters_.cold_floor += tally.cold_floor;
     counters_.recoveries += tally.recoveries;
     GhostBuilder<D>::copy_from_sources(p_, GhostCopy::State);
   }
 
-  bool prepare_stage(bool first_stage, double stage_time, bool check_admissible = false) {
-    prepare_density();
+  /// `block` (block time steps): only its due particles' density and primitives, and the switch
+  /// of its active ones.
+  bool prepare_stage(bool first_stage, double stage_time, bool check_admissible = false,
+                     const BlockMasks* block = nullptr) {
+    const ParticleMask* due = block ? block->due : nullptr;
+    prepare_density(due);
     update_metric(stage_time);
     if constexpr (curved) {
       if (check_admissible && !metric_points_.admissible(p_, params_.threads)) return false;
     } else {
       (void)check_admissible;
     }
-    recover_primitives();
+    recover_primitives(due);
     radius_.resize(p_.size());
     for (std::size_t i = 0; i < p_.size(); ++i) radius_[i] = Kernel::support * p_.h[i];
     if constexpr (Neighbours<D>::reuses_candidates) {
@@ -456,7 +493,8 @@ class Simulation {
       nb_.build_symmetric(radius_, p_.n_real, params_.threads);
     }
     if constexpr (with_K) {
-      if (first_stage) switch_.update(p_, nb_, params_.dissipation, dt_prev_, params_.threads);
+      if (first_stage)
+        switch_.update(p_, nb_, params_.dissipation, dt_prev_, params_.threads, block);
     }
     return true;
   }
@@ -486,9 +524,32 @@ class Simulation {
     }
   }
 
+  void require_synchronised(const char* what) const {
+    if (in_cycle_)
+      throw std::logic_error(std::string("Simulation::") + what +
+                             ": the particles are between the events of a block-step cycle");
+  }
+
+  // Block time steps (block_leapfrog.hpp).
+  double block_leapfrog_step(double dt_limit);
+  void begin_block_cycle(double dt_limit);
+  void choose_rungs(const ParticleMask& which, BlockSchedule::Tick tick);
+  void begin_block_steps(const ParticleMask& which);
+  void mark_due();
+  double block_step_limit(std::size_t i) const;
+  void restart_block_cycle();
+  template <class F>
+  void for_each_neighbour(std::size_t i, F&& f) const {
+    nb_.for_each_symmetric(i, [&](std::size_t b) {
+      const std::size_t real = p_.source[b];
+      if (real != i) f(real);
+    });
+  }
+
   Eos eos_;
   SolverParams params_;
   bool leapfrog_ = false;
+  bool block_ = false;
   RungeKutta rk_;
   [[no_unique_address]] Metric metric_;
   MetricPoints<Metric, D> metric_points_;  ///< curved metric: at the particles (empty if flat)
@@ -506,9 +567,25 @@ class Simulation {
       switch_start_;  ///< leapfrog: the switch at the step's start, for a retry
   [[no_unique_address]] std::conditional_t<with_K, DissipationSwitch<Physics>, std::monostate>
       switch_;
-  std::vector<V> x0_;
+  std::vector<V> x0_;  ///< block steps: the state at each particle's step start
   std::vector<V> s0_;
   std::vector<double> e0_;
+  BlockSchedule schedule_;
+  bool in_cycle_ = false;
+  ParticleMask active_;                   ///< the particles whose step ends at this event
+  ParticleMask due_;                      ///< the active ones and two layers of their neighbours
+  ParticleMask all_;                      ///< every particle
+  std::vector<double> elapsed_;           ///< the active particles' steps ending now
+  std::vector<double> rung_want_;         ///< cycle start: each particle's own step limit
+  std::vector<std::int64_t> rung_start_;  ///< the rungs choose_rungs gives begin_block_steps
+  std::vector<V> v_drift_;                ///< the velocity of the half-kicked state (the drift's)
+  ParticleSet<D> p_cycle_;                ///< the cycle's start, for a retry at half its length
+  Derivatives<D> deriv_cycle_;
+  double t_cycle_ = 0.0;
+  long steps_cycle_ = 0;
+  double cycle_cap_ = std::numeric_limits<double>::infinity();
+  double cycle_floor_ = 0.0;  ///< the cycle's shortest step: no particle needs a shorter one
+  int cycle_retries_ = 0;
   std::vector<double> radius_;
   std::vector<typename Neighbours<D>::Candidates> ranges_;
   ParticleOrder<D> order_;
@@ -519,3 +596,5 @@ class Simulation {
 };
 
 }  // namespace relsph::solver
+
+#include "relsph/solver/block_leapfrog.hpp"  // IWYU pragma: keep (Simulation's block steps)

@@ -28,20 +28,28 @@ namespace relsph::solver {
 
 enum class CourantSpeed { Lab, Flow };
 
+/// Particle i's Courant limit C_cfl h_i / v_sig,i (i not frozen).
+template <int D>
+inline double particle_courant_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv,
+                                  std::size_t i, double cfl, CourantSpeed kind) {
+  const double lab = std::max({deriv.vsig_max[i], p.cs[i], 1e-12});
+  // Flow: not below c_s / gamma^2, under the particle's own Doppler-shifted sound speed
+  // c_s (1 - v^2)/(1 - |v| c_s) (a particle without neighbours moves as a uniform flow would).
+  const double own = p.cs[i] / (p.gamma[i] * p.gamma[i]);
+  const double speed = kind == CourantSpeed::Flow
+                           ? std::max({std::min(deriv.vsig_courant[i], lab), own, 1e-12})
+                           : lab;
+  return cfl * p.h[i] / speed;
+}
+
 template <int D>
 double courant_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv, double cfl, int threads,
                   CourantSpeed kind = CourantSpeed::Lab) {
   double dt = std::numeric_limits<double>::infinity();
-  const bool flow = kind == CourantSpeed::Flow;
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(min : dt)
   for (std::size_t i = 0; i < p.n_real; ++i) {
     if (p.frozen[i]) continue;
-    const double lab = std::max({deriv.vsig_max[i], p.cs[i], 1e-12});
-    // Flow: not below c_s / gamma^2, under the particle's own Doppler-shifted sound speed
-    // c_s (1 - v^2)/(1 - |v| c_s) (a particle without neighbours moves as a uniform flow would).
-    const double own = p.cs[i] / (p.gamma[i] * p.gamma[i]);
-    const double speed = flow ? std::max({std::min(deriv.vsig_courant[i], lab), own, 1e-12}) : lab;
-    dt = std::min(dt, cfl * p.h[i] / speed);
+    dt = std::min(dt, particle_courant_dt(p, deriv, i, cfl, kind));
   }
   return dt;
 }
@@ -53,44 +61,53 @@ double courant_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv, double c
 // present position, (eps + beta.S)/alpha and |S|^2 = gamma^ij S_i S_j (metric_terms.hpp): the set
 // is convex there, but it moves with the particle, so the stages are also checked where they
 // land (simulation.hpp).
+/// Particle i's admissibility limit (infinite where nothing limits it; i not frozen).
+template <int D>
+inline double particle_admissible_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv,
+                                     std::size_t i,
+                                     const std::vector<LocalMetric<D>>* metric = nullptr) {
+  constexpr double kappa = 0.5;
+  double eps = p.eps[i];
+  double deps = deriv.deps[i];
+  double s2 = 0.0;
+  double sds = 0.0;
+  double ds2 = 0.0;
+  if (metric != nullptr) {
+    const LocalMetric<D>& m = (*metric)[i];
+    eps = eulerian_energy<D>(m, p.S[i], eps);
+    deps = eulerian_energy<D>(m, deriv.dS[i], deps);
+    s2 = spatial_norm2_upper<D>(m, p.S[i]);
+    sds = spatial_dot_upper<D>(m, p.S[i], deriv.dS[i]);
+    ds2 = spatial_norm2_upper<D>(m, deriv.dS[i]);
+  } else {
+    s2 = p.S[i].squaredNorm();
+    sds = p.S[i].dot(deriv.dS[i]);
+    ds2 = deriv.dS[i].squaredNorm();
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  const double cold = std::sqrt(1.0 + s2);
+  const double excess = eps - cold;
+  if (!(excess > 0.0)) return inf;  // at the cold limit already: nothing to protect
+  const double a0 = eps - kappa * excess;
+  const double qa = deps * deps - ds2;
+  const double qb = 2.0 * (a0 * deps - sds);
+  const double qc = (1.0 - kappa) * excess * (a0 + cold);
+  const double disc = qb * qb - 4.0 * qa * qc;
+  double tau = inf;
+  if (qa < 0.0 || (qb < 0.0 && disc >= 0.0))
+    tau = 2.0 * qc / (-qb + std::sqrt(std::max(disc, 0.0)));
+  if (deps < 0.0) tau = std::min(tau, a0 / -deps);
+  return tau > 0.0 ? tau : inf;
+}
+
 template <int D>
 double admissible_dt(const ParticleSet<D>& p, const Derivatives<D>& deriv, int threads,
                      const std::vector<LocalMetric<D>>* metric = nullptr) {
-  constexpr double kappa = 0.5;
   double dt = std::numeric_limits<double>::infinity();
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(min : dt)
   for (std::size_t i = 0; i < p.n_real; ++i) {
     if (p.frozen[i]) continue;
-    double eps = p.eps[i];
-    double deps = deriv.deps[i];
-    double s2 = 0.0;
-    double sds = 0.0;
-    double ds2 = 0.0;
-    if (metric != nullptr) {
-      const LocalMetric<D>& m = (*metric)[i];
-      eps = eulerian_energy<D>(m, p.S[i], eps);
-      deps = eulerian_energy<D>(m, deriv.dS[i], deps);
-      s2 = spatial_norm2_upper<D>(m, p.S[i]);
-      sds = spatial_dot_upper<D>(m, p.S[i], deriv.dS[i]);
-      ds2 = spatial_norm2_upper<D>(m, deriv.dS[i]);
-    } else {
-      s2 = p.S[i].squaredNorm();
-      sds = p.S[i].dot(deriv.dS[i]);
-      ds2 = deriv.dS[i].squaredNorm();
-    }
-    const double cold = std::sqrt(1.0 + s2);
-    const double excess = eps - cold;
-    if (!(excess > 0.0)) continue;  // at the cold limit already: nothing to protect
-    const double a0 = eps - kappa * excess;
-    const double qa = deps * deps - ds2;
-    const double qb = 2.0 * (a0 * deps - sds);
-    const double qc = (1.0 - kappa) * excess * (a0 + cold);
-    const double disc = qb * qb - 4.0 * qa * qc;
-    double tau = std::numeric_limits<double>::infinity();
-    if (qa < 0.0 || (qb < 0.0 && disc >= 0.0))
-      tau = 2.0 * qc / (-qb + std::sqrt(std::max(disc, 0.0)));
-    if (deps < 0.0) tau = std::min(tau, a0 / -deps);
-    if (tau > 0.0) dt = std::min(dt, tau);
+    dt = std::min(dt, particle_admissible_dt(p, deriv, i, metric));
   }
   return dt;
 }
