@@ -46,16 +46,17 @@ Scene build_scene(toml::table root, const std::string& origin,
   s.courant_speed = r.choice("time.courant_speed", "lab", {"lab", "flow"});
   if (r.find("time.block_levels")) {
     const long levels = r.integer("time.block_levels", 0);
-    require(levels >= 0 && levels <= 20, r, "time.block_levels", "must lie in [0, 20]");
+    require(levels >= -1 && levels <= 20, r, "time.block_levels",
+            "must lie in [0, 20] (or -1: one step for all particles)");
     require(
-        s.integrator == "leapfrog", r, "time.block_levels",
+        levels == -1 || s.integrator == "leapfrog", r, "time.block_levels",
         "individual time steps need time.integrator = 'leapfrog' (it is '" + s.integrator + "')");
     s.block_levels = static_cast<int>(levels);
   }
   s.cfl = r.number("time.cfl", 0.3);
   require(s.cfl > 0.0 && s.cfl <= 4.0, r, "time.cfl", "must lie in (0, 4]");
   if (r.find("time.block_cfl")) {
-    require(s.block_levels >= 0, r, "time.block_cfl", "needs time.block_levels");
+    require(r.find("time.block_levels") != nullptr, r, "time.block_cfl", "needs time.block_levels");
     s.block_cfl = r.number("time.block_cfl", s.cfl);
     require(s.block_cfl > 0.0 && s.block_cfl <= s.cfl, r, "time.block_cfl",
             "must lie in (0, time.cfl]");

@@ -1,8 +1,9 @@
 // Individual (block) time steps of the leapfrog: the schedule's tick arithmetic
 // (block_schedule.hpp), and the Simulation on it (block_leapfrog.hpp): on one rung it is the
-// one-step leapfrog bit for bit; on several it is independent of the thread count, its state
-// follows the particles through re-sorting, and it stays close to the one-step leapfrog where
-// the signal speeds differ by orders of magnitude.
+// one-step leapfrog bit for bit (1-D between walls; elsewhere at round-off, see the README); on
+// several it is independent of the thread count, its state follows the particles through
+// re-sorting, it stays close to the one-step leapfrog where the signal speeds differ by orders
+// of magnitude, it redoes a cycle whose last kick fails, and frozen particles move.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -197,6 +198,64 @@ TEST(BlockSteps, TheirStateFollowsTheParticleOrder) {
   EXPECT_LT(static_cast<double>(sim.counters().particle_steps), 0.8 * 200.0 * sim.steps());
   EXPECT_LT(std::abs(t1.momentum[0] - t0.momentum[0]) / t0.energy, 1e-3);
   EXPECT_LT(std::abs(t1.energy - t0.energy) / t0.energy, 1e-3);
+}
+
+}  // namespace
+}  // namespace relsph::solver
+
+namespace relsph::solver {
+namespace {
+
+using namespace relsph::solver::sim_test;
+
+// A cycle whose last kick leaves the admissible set is redone from its start with every
+// particle's limit halved. No physical set-up tried reaches it (the admissibility limit keeps
+// half of each particle's thermal excess: cold gas next to P = 1e10 or 1e14, random flows with
+// |v| up to 0.99 and pressures over 12 decades, C_cfl up to 3), so the test makes one last kick
+// fail: the run goes on from the restored state (with the neighbour lists of the restored
+// particles and ghosts) to the same physics.
+TEST(BlockSteps, ACycleWhoseLastKickFailsIsRedone) {
+  Simulation<Switched1D> plain(IdealGasEos{5.0 / 3.0}, blast_params(3), blast(200));
+  Simulation<Switched1D> redone(IdealGasEos{5.0 / 3.0}, blast_params(3), blast(200));
+  for (int k = 0; k < 5; ++k) redone.step(1.0);
+  ASSERT_FALSE(redone.synchronised());
+  const long events = redone.steps();
+  redone.fail_next_last_kick_for_testing();
+  EXPECT_EQ(redone.step(1.0), 0.0);
+  EXPECT_TRUE(redone.synchronised());
+  EXPECT_LT(redone.steps(), events);  // back at the cycle's start
+  EXPECT_EQ(redone.counters().rejected, 1);
+  const ParticleSet<1> a = run_to(plain, 0.05);
+  const ParticleSet<1> b = run_to(redone, 0.05);
+  double diff = 0.0;
+  double total = 0.0;
+  for (std::size_t i = 0; i < a.n_real; ++i) {
+    diff += std::abs(a.N[i] - b.N[i]);
+    total += a.N[i];
+  }
+  // 1.3 %: the redone cycle takes halved steps, and the early blast differs by as much between
+  // any two valid step sequences (block against one step, above: 1.1 %).
+  EXPECT_LT(diff / total, 3e-2);
+  EXPECT_EQ(plain.counters().rejected, 0);
+}
+
+// Frozen particles move with their given velocity, as in the one-step schemes (a piston).
+TEST(BlockSteps, FrozenParticlesMoveWithTheirVelocity) {
+  ParticleSet<1> p = lattice_1d(200, 0.0, 1.0, 1.0, 1.0, 1.0);
+  for (std::size_t i = 0; i < 100; ++i) p.P[i] = 100.0;
+  for (std::size_t i = 0; i < 6; ++i) {
+    p.frozen[i] = 1;
+    p.v[i][0] = 0.5;
+    p.gamma[i] = 1.0 / std::sqrt(0.75);
+  }
+  std::vector<double> x0(6);
+  for (std::size_t i = 0; i < 6; ++i) x0[i] = p.x[i][0];
+  SolverParams s = params_1d(BoundaryKind::Open, BoundaryKind::Wall);
+  s.integrator = "leapfrog";
+  s.block_levels = 3;
+  Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0}, s, std::move(p));
+  const ParticleSet<1> end = run_to(sim, 0.05);
+  for (std::size_t i = 0; i < 6; ++i) EXPECT_NEAR(end.x[i][0], x0[i] + 0.5 * 0.05, 1e-14) << i;
 }
 
 }  // namespace

@@ -159,8 +159,10 @@ TEST(Scene, BlockStepsNeedTheLeapfrogAndValidLevels) {
   EXPECT_NE(rk.find("leapfrog"), std::string::npos) << rk;
   const std::string range = error_of(kScene, {lf, "time.block_levels=21"});
   EXPECT_NE(range.find("[0, 20]"), std::string::npos) << range;
-  EXPECT_NE(error_of(kScene, {lf, "time.block_levels=-1"}).find("time.block_levels"),
+  EXPECT_NE(error_of(kScene, {lf, "time.block_levels=-2"}).find("time.block_levels"),
             std::string::npos);
+  // -1 turns them off, with any integrator (a sweep of a block-step scene against one step).
+  EXPECT_EQ(parse_scene(kScene, "scene.toml", {"time.block_levels=-1"}).block_levels, -1);
   const std::string alone = error_of(kScene, {lf, "time.block_cfl=0.1"});
   EXPECT_NE(alone.find("time.block_cfl"), std::string::npos) << alone;
   const std::string above = error_of(kScene, {lf, "time.block_levels=2", "time.block_cfl=9"});

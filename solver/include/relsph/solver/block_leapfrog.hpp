@@ -66,13 +66,13 @@ double Simulation<PhysicsT>::block_leapfrog_step(double dt_limit) {
     mark_due();
   }
 
-  // Every particle drifts from its step start; the due ones take their predicted state.
+  // Every particle drifts from its step start (a frozen one with its given velocity, from the
+  // cycle's start); the due ones take their predicted state.
 #pragma omp parallel for schedule(static) num_threads(params_.threads)
   for (std::size_t i = 0; i < nr; ++i) {
-    if (p_.frozen[i]) continue;
     const double tau = schedule_.elapsed(i, next);
     p_.x[i] = x0_[i] + tau * v_drift_[i];
-    if (due_[i]) {
+    if (due_[i] && !p_.frozen[i]) {
       p_.S[i] = s0_[i] + tau * deriv_.dS[i];
       p_.eps[i] = e0_[i] + tau * deriv_.deps[i];
     }
@@ -87,6 +87,7 @@ double Simulation<PhysicsT>::block_leapfrog_step(double dt_limit) {
   const double t_next = schedule_.time_of(next);
   const BlockMasks masks{&due_, &active_, &elapsed_};
   prepare_stage(true, t_next, false, &masks);
+  check_partners_due();
   compute_derivatives<Physics>(p_, nb_, params_.dissipation, factors_, deriv_next_, params_.threads,
                                &due_, &active_);
 
@@ -107,6 +108,10 @@ double Simulation<PhysicsT>::block_leapfrog_step(double dt_limit) {
     p_.S[i] = s + half * deriv_next_.dS[i];
     p_.eps[i] = e + half * deriv_next_.deps[i];
     if (p_.eps[i] < std::sqrt(1.0 + p_.S[i].squaredNorm()) * (1.0 - kColdTolerance)) ++outside;
+  }
+  if (fail_next_last_kick_) {
+    fail_next_last_kick_ = false;
+    outside = 1;
   }
   if (outside > 0) {
     restart_block_cycle();
@@ -131,6 +136,7 @@ double Simulation<PhysicsT>::block_leapfrog_step(double dt_limit) {
   if (schedule_.cycle_done()) {
     in_cycle_ = false;  // every particle is at the end of its step: synchronised
     cycle_cap_ = std::numeric_limits<double>::infinity();
+    cycle_scale_ = 1.0;
     cycle_retries_ = 0;
   } else {
     // The active particles start their next steps.
@@ -155,17 +161,20 @@ void Simulation<PhysicsT>::begin_block_cycle(double dt_limit) {
   const std::size_t nr = p_.n_real;
   p_cycle_ = p_;
   deriv_cycle_ = deriv_;
+  particle_steps_cycle_ = counters_.particle_steps;
   if constexpr (with_K) switch_start_ = switch_;
   t_cycle_ = t_;
   steps_cycle_ = steps_;
 
-  const double dt_shortest = step_size(cycle_cap_, dt_limit);
+  // A redone cycle (restart_block_cycle) halves every particle's limit, as the one-step leapfrog
+  // halves its step.
+  const double dt_shortest = cycle_scale_ * step_size(cycle_cap_, dt_limit);
   cycle_floor_ = dt_shortest;
   rung_want_.assign(nr, std::numeric_limits<double>::infinity());
   double dt_longest = 0.0;
   for (std::size_t i = 0; i < nr; ++i) {
     if (p_.frozen[i]) continue;
-    rung_want_[i] = block_step_limit(i);
+    rung_want_[i] = cycle_scale_ * block_step_limit(i);
     if (std::isfinite(rung_want_[i])) dt_longest = std::max(dt_longest, rung_want_[i]);
   }
   // Delta = 2^m kCycleMargin dt_shortest: a particle whose limit falls by up to 10 % during the
@@ -184,7 +193,7 @@ void Simulation<PhysicsT>::begin_block_cycle(double dt_limit) {
   e0_.assign(p_.eps.begin(), p_.eps.begin() + static_cast<long>(nr));
   s_half_.resize(nr);
   e_half_.resize(nr);
-  v_drift_.resize(nr);
+  v_drift_.assign(p_.v.begin(), p_.v.begin() + static_cast<long>(nr));  // frozen: their own
   all_.assign(nr, 1);
   for (std::size_t i = 0; i < nr; ++i)
     if (p_.frozen[i]) all_[i] = 0;
@@ -192,27 +201,46 @@ void Simulation<PhysicsT>::begin_block_cycle(double dt_limit) {
   begin_block_steps(all_);
 }
 
-/// The rungs of the particles in `which`, starting steps at `tick`: the finest whose step fits
-/// the particle's own limits (rung_want_ at the cycle start, else its present rates), no coarser
-/// than the tick's grid allows, and at most BlockSchedule::kRungGap coarser than any neighbour's
-/// (at the cycle start iterated until every particle satisfies it).
+/// The rungs of the particles in `which`, starting steps at `tick` (into rung_start_): the finest
+/// whose step fits the particle's own limits (rung_want_ at the cycle start, else its present
+/// rates), finer still while its half kick or its predicted end state would leave the admissible
+/// set, no coarser than the tick's grid allows, and at most BlockSchedule::kRungGap coarser than
+/// any neighbour's (the others keep the rung of the step they are in).
 template <class PhysicsT>
 void Simulation<PhysicsT>::choose_rungs(const ParticleMask& which, BlockSchedule::Tick tick) {
   const std::size_t nr = p_.n_real;
   std::vector<std::int64_t>& rung = rung_start_;
   rung.resize(nr);
   const int coarsest = BlockSchedule::coarsest_rung_at(tick);
+  const auto below_cold_limit = [&](const V& S, double eps) {
+    return eps < std::sqrt(1.0 + S.squaredNorm()) * (1.0 - kColdTolerance);
+  };
   for (std::size_t i = 0; i < nr; ++i) {
     if (!which[i]) continue;
-    const double want = tick == 0 ? rung_want_[i] : block_step_limit(i);
-    rung[i] = std::max(coarsest, schedule_.rung_for(want));
+    const double want = tick == 0 ? rung_want_[i] : cycle_scale_ * block_step_limit(i);
+    int r = std::max(coarsest, schedule_.rung_for(want));
+    for (;; ++r) {
+      const double dt = schedule_.step_of_rung(r);
+      const bool inside =
+          !below_cold_limit(s0_[i] + (0.5 * dt) * deriv_.dS[i],
+                            e0_[i] + (0.5 * dt) * deriv_.deps[i]) &&
+          !below_cold_limit(s0_[i] + dt * deriv_.dS[i], e0_[i] + dt * deriv_.deps[i]);
+      if (inside) break;
+      if (r >= BlockSchedule::kMaxRung) {
+        std::ostringstream msg;
+        msg << "step " << steps_ << " at t = " << t_ << ": no block step of particle " << p_.id[i]
+            << " keeps its kicks admissible (last tried dt = " << dt << ")";
+        throw NumericalError(msg.str());
+      }
+    }
+    rung[i] = r;
   }
-  // The others keep the rung of the step they are in.
+  // The limiter, iterated (a finer rung only helps admissibility: the states of a shorter step
+  // lie between those checked above).
   const auto rung_of = [&](std::size_t b) -> std::int64_t {
     return which[b] ? rung[b] : schedule_.rung(b);
   };
-  const int sweeps = tick == 0 ? 64 : 1;
-  for (int sweep = 0; sweep < sweeps; ++sweep) {
+  for (int sweep = 0; sweep < 64; ++sweep) {
     bool changed = false;
     for (std::size_t i = 0; i < nr; ++i) {
       if (!which[i]) continue;
@@ -229,34 +257,18 @@ void Simulation<PhysicsT>::choose_rungs(const ParticleMask& which, BlockSchedule
   }
 }
 
-/// The particles in `which` start a step on rung rung_start_ (finer if its half kick or its
-/// predicted end state would leave the admissible set) at the present tick: the first half
-/// kick, the recovery of the drift velocity, and the limiter's wake-up of coarser neighbours.
+/// The particles in `which` start a step on rung rung_start_ at the present tick: the first
+/// half kick, the recovery of the drift velocity, and the limiter's wake-up of coarser
+/// neighbours.
 template <class PhysicsT>
 void Simulation<PhysicsT>::begin_block_steps(const ParticleMask& which) {
   const std::size_t nr = p_.n_real;
-  const auto below_cold_limit = [&](const V& S, double eps) {
-    return eps < std::sqrt(1.0 + S.squaredNorm()) * (1.0 - kColdTolerance);
-  };
   for (std::size_t i = 0; i < nr; ++i) {
     if (!which[i]) continue;
-    int r = static_cast<int>(rung_start_[i]);
-    for (;; ++r) {
-      const double dt = schedule_.step_of_rung(r);
-      s_half_[i] = s0_[i] + (0.5 * dt) * deriv_.dS[i];
-      e_half_[i] = e0_[i] + (0.5 * dt) * deriv_.deps[i];
-      const bool inside =
-          !below_cold_limit(s_half_[i], e_half_[i]) &&
-          !below_cold_limit(s0_[i] + dt * deriv_.dS[i], e0_[i] + dt * deriv_.deps[i]);
-      if (inside) break;
-      if (r >= BlockSchedule::kMaxRung) {
-        std::ostringstream msg;
-        msg << "step " << steps_ << " at t = " << t_ << ": no block step of particle " << p_.id[i]
-            << " keeps its kicks admissible (last tried dt = " << dt << ")";
-        throw NumericalError(msg.str());
-      }
-      ++counters_.rejected;
-    }
+    const int r = static_cast<int>(rung_start_[i]);
+    const double dt = schedule_.step_of_rung(r);
+    s_half_[i] = s0_[i] + (0.5 * dt) * deriv_.dS[i];
+    e_half_[i] = e0_[i] + (0.5 * dt) * deriv_.deps[i];
     schedule_.begin_step(i, r);
     p_.S[i] = s_half_[i];
     p_.eps[i] = e_half_[i];
@@ -269,6 +281,28 @@ void Simulation<PhysicsT>::begin_block_steps(const ParticleMask& which) {
     const int r = schedule_.rung(i);
     for_each_neighbour(i, [&](std::size_t b) {
       if (!which[b] && !p_.frozen[b]) schedule_.wake(b, r);
+    });
+  }
+}
+
+/// Every pair partner of an active particle must have been due (its density and primitives of
+/// this event): the third layer of due_ covers the pairs that come within reach as the particles
+/// move; one that still was not due stops the run rather than pairing with a stale state.
+template <class PhysicsT>
+void Simulation<PhysicsT>::check_partners_due() const {
+  const std::size_t nr = p_.n_real;
+  for (std::size_t i = 0; i < nr; ++i) {
+    if (!active_[i]) continue;
+    nb_.for_each_symmetric(i, [&](std::size_t image) {
+      const std::size_t b = p_.source[image];
+      if (b == i || due_[b] || p_.frozen[b]) return;
+      const double reach = Kernel::support * std::max(p_.h[i], p_.h[image]);
+      if (!(pair_distance<D>(p_.x[i], p_.x[image]) < reach)) return;  // listed, out of reach
+      std::ostringstream msg;
+      msg << "block time steps: at step " << steps_ << " (t = " << t_ << ") particle " << p_.id[b]
+          << " came within reach of the active particle " << p_.id[i]
+          << " without being updated (it lay beyond two layers of neighbours)";
+      throw NumericalError(msg.str());
     });
   }
 }
@@ -308,6 +342,7 @@ void Simulation<PhysicsT>::mark_due() {
 template <class PhysicsT>
 void Simulation<PhysicsT>::restart_block_cycle() {
   ++counters_.rejected;
+  counters_.particle_steps = particle_steps_cycle_;  // the work counters keep the redone work
   const double length = schedule_.cycle_length();
   p_ = p_cycle_;
   deriv_ = deriv_cycle_;
@@ -315,11 +350,15 @@ void Simulation<PhysicsT>::restart_block_cycle() {
   t_ = t_cycle_;
   steps_ = steps_cycle_;
   in_cycle_ = false;
-  // The neighbour lists belong to the failed event's order: made again for the start's
-  // (the density and primitives of prepare_stage are then replaced by the stored ones).
-  prepare_stage(false, t_);
-  p_ = p_cycle_;
+  // The neighbour lists belong to the failed event's particle order and ghosts: made again for
+  // the restored ones (p_cycle_ holds the ghosts of the cycle's start), for the limiter and the
+  // first event's due particles.
+  nb_.build(p_.x, p_.size(), params_.threads);
+  radius_.resize(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i) radius_[i] = Kernel::support * p_.h[i];
+  nb_.build_symmetric(radius_, p_.n_real, params_.threads);
   cycle_cap_ = 0.5 * length;
+  cycle_scale_ *= 0.5;
   if (++cycle_retries_ > 60) {
     std::ostringstream msg;
     msg << "step " << steps_ << " at t = " << t_ << ": no cycle length keeps the block steps' "

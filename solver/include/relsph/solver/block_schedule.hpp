@@ -69,6 +69,7 @@ class BlockSchedule {
   /// The finest rung whose step does not exceed dt (0 if dt >= Delta). Throws NumericalError
   /// when even the finest rung is too long.
   int rung_for(double dt) const {
+    if (std::isnan(dt)) throw NumericalError("block time steps: a particle's step limit is NaN");
     if (!(dt < delta_)) return 0;
     // frexp: delta/dt = f 2^e with f in [1/2, 1), so 2^(e-1) <= delta/dt < 2^e; then at most a
     // step either way for the rounding of the quotient.

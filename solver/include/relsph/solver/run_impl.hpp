@@ -244,7 +244,9 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
           ++next_snapshot;
         }
         if (options.progress) options.progress(sim.time(), sim.steps(), t_end);
-        if (options.step_limit > 0 && sim.steps() >= options.step_limit) break;
+        // (Block time steps: at the end of a cycle, where every particle is synchronised.)
+        if (options.step_limit > 0 && sim.steps() >= options.step_limit && sim.synchronised())
+          break;
       }
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -4,9 +4,9 @@
 //   ghosts (ghosts.hpp) -> neighbour build -> density and h (density.hpp) -> recovery
 //   (primitive_pass.hpp) -> symmetric neighbours -> [first stage, switch: K
 //   (dissipation_switch.hpp)] -> forces (forces.hpp)
-// and the stages are combined by an SSP Runge–Kutta scheme (integrator.hpp), or one such
-// evaluation per step drives a kick-drift-kick leapfrog (leapfrog_step), with the step size
-// limits of time_step.hpp; or the leapfrog takes individual (block) time steps
+// and the stages are combined by an SSP Runge–Kutta scheme (integrator.hpp, runge_kutta_step.hpp),
+// or one such evaluation per step drives a kick-drift-kick leapfrog (leapfrog_step.hpp), with the
+// step size limits of time_step.hpp; or the leapfrog takes individual (block) time steps
 // (block_leapfrog.hpp, on the schedule of block_schedule.hpp).
 #include <algorithm>
 #include <cmath>
@@ -139,6 +139,9 @@ class Simulation {
   double last_dt() const { return dt_prev_; }
   /// Every particle at time(): always, except between the events of a block-step cycle.
   bool synchronised() const { return !in_cycle_; }
+  /// Block time steps: the next event's last kick counts as leaving the admissible set (the
+  /// redone cycle's test; no physical set-up tried reaches it).
+  void fail_next_last_kick_for_testing() { fail_next_last_kick_ = true; }
 
   Totals<D> totals() const {
     Totals<D> t;
@@ -150,90 +153,12 @@ class Simulation {
     return t;
   }
 
-  /// One Runge–Kutta step, its size limited by dt_limit; returns the step taken.
-  ///
-  /// Every stage is a convex combination of forward-Euler steps, and the admissible set
-  /// eps >= sqrt(1 + S^2) (the cold limit, independent of N) is convex, so the stages stay
-  /// admissible if each Euler step does. The step size is therefore also limited so that the
-  /// Euler step of stage 1 keeps at least half of each particle's thermal excess
-  /// eps - sqrt(1 + S^2); if a later stage still leaves the set, the step is redone at half size.
+  /// One step, its size limited by dt_limit; returns the step taken (block time steps: one
+  /// event, 0 for a cycle that is redone).
   double step(double dt_limit) {
     if (block_) return block_leapfrog_step(dt_limit);
     if (leapfrog_) return leapfrog_step(dt_limit);
-    wrap_periodic(p_, params_.domain);
-    sort_real_particles();
-    const std::size_t nr = p_.n_real;
-    x0_.assign(p_.x.begin(), p_.x.begin() + static_cast<long>(nr));
-    s0_.assign(p_.S.begin(), p_.S.begin() + static_cast<long>(nr));
-    e0_.assign(p_.eps.begin(), p_.eps.begin() + static_cast<long>(nr));
-    double dt = 0.0;
-    double dt_cap = dt_limit;
-    for (int attempt = 0;; ++attempt) {
-      bool admissible = true;
-      double stage_fraction = 0.0;  // the stage's time is t + stage_fraction dt
-      for (int k = 0; k < rk_.stages && admissible; ++k) {
-        // Curved metric: the previous stage's result is checked where it landed, with this
-        // stage's metric, before the recovery (prepare_stage returns false if it left the set).
-        if (!prepare_stage(k == 0, t_ + stage_fraction * dt, curved && k > 0)) {
-          admissible = false;
-          break;
-        }
-        compute_derivatives<Physics>(p_, nb_, params_.dissipation, factors_, deriv_,
-                                     params_.threads);
-        if (k == 0) {
-          if constexpr (with_K) switch_.record_signal_speeds(deriv_.vsig_min, nr);
-          dt = step_size(dt_cap, dt_limit);
-        }
-        const double a = rk_.a[static_cast<std::size_t>(k)];
-        const double b = rk_.b[static_cast<std::size_t>(k)];
-        stage_fraction = b * (stage_fraction + 1.0);
-        const double t_next = t_ + stage_fraction * dt;
-        const bool last_stage = k + 1 == rk_.stages;
-        int outside = 0;
-        if constexpr (curved) {
-          if (last_stage) metric_points_.begin_landing(nr, t_next);
-        }
-#pragma omp parallel for schedule(static) num_threads(params_.threads) reduction(+ : outside)
-        for (std::size_t i = 0; i < nr; ++i) {
-          const V s_euler = p_.S[i] + dt * deriv_.dS[i];
-          const double e_euler = p_.eps[i] + dt * deriv_.deps[i];
-          if constexpr (!curved) {
-            if (e_euler < std::sqrt(1.0 + s_euler.squaredNorm()) * (1.0 - kColdTolerance))
-              ++outside;
-          }
-          p_.x[i] = a * x0_[i] + b * (p_.x[i] + dt * p_.v[i]);
-          p_.S[i] = a * s0_[i] + b * s_euler;
-          p_.eps[i] = a * e0_[i] + b * e_euler;
-          if constexpr (curved) {
-            // The admissible set depends on the position through the metric, so convexity does
-            // not carry over from the Euler steps: each stage is checked where it lands (the last
-            // one here, the others by the next stage's metric, MetricPoints::admissible).
-            if (last_stage) {
-              const bool inside = metric_points_.land(i, metric_, p_.x[i], p_.S[i], p_.eps[i]);
-              if (!p_.frozen[i] && !inside) ++outside;
-            }
-          }
-        }
-        if (outside > 0) admissible = false;
-      }
-      if (admissible) break;
-      ++counters_.rejected;
-      std::copy(x0_.begin(), x0_.end(), p_.x.begin());
-      std::copy(s0_.begin(), s0_.end(), p_.S.begin());
-      std::copy(e0_.begin(), e0_.end(), p_.eps.begin());
-      dt_cap = 0.5 * dt;
-      if (attempt > 60) {
-        std::ostringstream msg;
-        msg << "step " << steps_ << " at t = " << t_ << ": no step size keeps the Runge-Kutta "
-            << "stages admissible (last tried dt = " << dt << ")";
-        throw NumericalError(msg.str());
-      }
-    }
-    t_ += dt;
-    ++steps_;
-    dt_prev_ = dt;
-    check_finite();
-    return dt;
+    return runge_kutta_step(dt_limit);
   }
 
   /// Brings density and primitives up to date with the current state (for output). With block
@@ -277,107 +202,9 @@ class Simulation {
     return dt;
   }
 
-  /// One kick-drift-kick leapfrog step with one evaluation of the rates R = (dS/dt, deps/dt):
-  ///   S^{n+1/2} = S^n + dt/2 R^n                                  kick
-  ///   x^{n+1}   = x^n + dt v(S^{n+1/2}, eps^{n+1/2})               drift (v by the recovery)
-  ///   R^{n+1}   = R(x^{n+1}; S^n + dt R^n, eps^n + dt deps^n)      rates at the predicted state
-  ///   S^{n+1}   = S^{n+1/2} + dt/2 R^{n+1}                        kick
-  /// (likewise eps). R^{n+1} serves the next step's first kick. Each kick adds antisymmetric
-  /// pair terms times one dt, so sum nu S and sum nu eps are conserved as in the Runge–Kutta
-  /// schemes. The predicted state is a forward-Euler step, which the admissibility limit keeps
-  /// admissible, and so is the half kick (the mean of the two), except for a particle already
-  /// at the cold limit, which the limit does not guard: both are checked, and so is the last
-  /// kick once the rates are known; the step is redone at half size if one leaves the set.
-  /// After a step the primitives (cs, gamma, v) are those of the predicted state; a
-  /// synchronise() for output recovers those of the final state, which the next step's Courant
-  /// limit then sees, so the leapfrog's steps depend at O(dt) on the output times.
-  /// The recovery of v takes N^n: v depends on S and eps alone when P/n is a function of u
-  /// alone (the ideal gas and Taub–Mathews: eps = gamma (1 + u) + (P/n)(gamma - 1/gamma)).
-  double leapfrog_step(double dt_limit) {
-    wrap_periodic(p_, params_.domain);
-    sort_real_particles();  // the rates of the last step follow the particles
-    const std::size_t nr = p_.n_real;
-    if (!rates_current_) {
-      prepare_stage(true, t_);
-      compute_derivatives<Physics>(p_, nb_, params_.dissipation, factors_, deriv_, params_.threads);
-      if constexpr (with_K) switch_.record_signal_speeds(deriv_.vsig_min, nr);
-      rates_current_ = true;
-    }
-    x0_.assign(p_.x.begin(), p_.x.begin() + static_cast<long>(nr));
-    s0_.assign(p_.S.begin(), p_.S.begin() + static_cast<long>(nr));
-    e0_.assign(p_.eps.begin(), p_.eps.begin() + static_cast<long>(nr));
-    s_half_.resize(nr);
-    e_half_.resize(nr);
-    const double dt_prev = dt_prev_;
-    // A rejected attempt has advanced the switch (K and its history, in prepare_stage): the
-    // retry starts from the state of the step's start.
-    if constexpr (with_K) {
-      k0_.assign(p_.K.begin(), p_.K.begin() + static_cast<long>(nr));
-      switch_start_ = switch_;
-    }
-    const auto below_cold_limit = [&](std::size_t i, const V& S, double eps) {
-      return !p_.frozen[i] && eps < std::sqrt(1.0 + S.squaredNorm()) * (1.0 - kColdTolerance);
-    };
-    double dt = step_size(dt_limit, dt_limit);
-    for (int attempt = 0;; ++attempt) {
-      const double half = 0.5 * dt;
-      int outside = 0;
-      // The half kick and the predicted state are checked as well: the admissibility limit does
-      // not guard a particle that starts at the cold limit.
-#pragma omp parallel for schedule(static) num_threads(params_.threads) reduction(+ : outside)
-      for (std::size_t i = 0; i < nr; ++i) {
-        s_half_[i] = s0_[i] + half * deriv_.dS[i];
-        e_half_[i] = e0_[i] + half * deriv_.deps[i];
-        if (below_cold_limit(i, s_half_[i], e_half_[i]) ||
-            below_cold_limit(i, s0_[i] + dt * deriv_.dS[i], e0_[i] + dt * deriv_.deps[i]))
-          ++outside;
-      }
-      if (outside == 0) {
-        std::copy(s_half_.begin(), s_half_.end(), p_.S.begin());
-        std::copy(e_half_.begin(), e_half_.end(), p_.eps.begin());
-        recover_primitives();  // v at the half step
-#pragma omp parallel for schedule(static) num_threads(params_.threads)
-        for (std::size_t i = 0; i < nr; ++i) {
-          p_.x[i] = x0_[i] + dt * p_.v[i];
-          p_.S[i] = s0_[i] + dt * deriv_.dS[i];
-          p_.eps[i] = e0_[i] + dt * deriv_.deps[i];
-        }
-        dt_prev_ = dt;  // the switch's rise and decay over this step (prepare_stage)
-        prepare_stage(true, t_ + dt);
-        compute_derivatives<Physics>(p_, nb_, params_.dissipation, factors_, deriv_next_,
-                                     params_.threads);
-#pragma omp parallel for schedule(static) num_threads(params_.threads) reduction(+ : outside)
-        for (std::size_t i = 0; i < nr; ++i) {
-          p_.S[i] = s_half_[i] + half * deriv_next_.dS[i];
-          p_.eps[i] = e_half_[i] + half * deriv_next_.deps[i];
-          if (below_cold_limit(i, p_.S[i], p_.eps[i])) ++outside;
-        }
-        if (outside == 0) break;
-      }
-      ++counters_.rejected;
-      std::copy(x0_.begin(), x0_.end(), p_.x.begin());
-      std::copy(s0_.begin(), s0_.end(), p_.S.begin());
-      std::copy(e0_.begin(), e0_.end(), p_.eps.begin());
-      if constexpr (with_K) {
-        std::copy(k0_.begin(), k0_.end(), p_.K.begin());
-        switch_ = switch_start_;
-      }
-      dt_prev_ = dt_prev;
-      if (attempt > 60) {
-        std::ostringstream msg;
-        msg << "step " << steps_ << " at t = " << t_ << ": no step size keeps the leapfrog's "
-            << "kicks admissible (last tried dt = " << dt << ")";
-        throw NumericalError(msg.str());
-      }
-      dt *= 0.5;
-    }
-    std::swap(deriv_, deriv_next_);
-    if constexpr (with_K) switch_.record_signal_speeds(deriv_.vsig_min, nr);
-    t_ += dt;
-    ++steps_;
-    check_finite();
-    return dt;
-  }
+  // The integrators (runge_kutta_step.hpp, leapfrog_step.hpp, block_leapfrog.hpp).
+  double runge_kutta_step(double dt_limit);
+  double leapfrog_step(double dt_limit);
 
   void initialise_from_primitives() {
     // Density of the initial positions; frozen particles keep the N they were given.
@@ -531,11 +358,12 @@ class Simulation {
   }
 
   // Block time steps (block_leapfrog.hpp).
-  double block_leapfrog_step(double dt_limit);
+  double block_leapfrog_step(double dt_limit);  ///< one event
   void begin_block_cycle(double dt_limit);
   void choose_rungs(const ParticleMask& which, BlockSchedule::Tick tick);
   void begin_block_steps(const ParticleMask& which);
   void mark_due();
+  void check_partners_due() const;
   double block_step_limit(std::size_t i) const;
   void restart_block_cycle();
   template <class F>
@@ -584,8 +412,11 @@ class Simulation {
   double t_cycle_ = 0.0;
   long steps_cycle_ = 0;
   double cycle_cap_ = std::numeric_limits<double>::infinity();
+  double cycle_scale_ = 1.0;  ///< 2^-k after k redone cycles: every particle's limit scaled
+  long particle_steps_cycle_ = 0;
   double cycle_floor_ = 0.0;  ///< the cycle's shortest step: no particle needs a shorter one
   int cycle_retries_ = 0;
+  bool fail_next_last_kick_ = false;
   std::vector<double> radius_;
   std::vector<typename Neighbours<D>::Candidates> ranges_;
   ParticleOrder<D> order_;
@@ -597,4 +428,7 @@ class Simulation {
 
 }  // namespace relsph::solver
 
-#include "relsph/solver/block_leapfrog.hpp"  // IWYU pragma: keep (Simulation's block steps)
+// The integrators, defined out of the class (one file each).
+#include "relsph/solver/block_leapfrog.hpp"    // IWYU pragma: keep
+#include "relsph/solver/leapfrog_step.hpp"     // IWYU pragma: keep
+#include "relsph/solver/runge_kutta_step.hpp"  // IWYU pragma: keep
