@@ -200,14 +200,6 @@ TEST(BlockSteps, TheirStateFollowsTheParticleOrder) {
   EXPECT_LT(std::abs(t1.energy - t0.energy) / t0.energy, 1e-3);
 }
 
-}  // namespace
-}  // namespace relsph::solver
-
-namespace relsph::solver {
-namespace {
-
-using namespace relsph::solver::sim_test;
-
 // A cycle whose last kick leaves the admissible set is redone from its start with every
 // particle's limit halved. No physical set-up tried reaches it (the admissibility limit keeps
 // half of each particle's thermal excess: cold gas next to P = 1e10 or 1e14, random flows with

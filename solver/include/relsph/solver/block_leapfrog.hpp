@@ -107,7 +107,7 @@ double Simulation<PhysicsT>::block_leapfrog_step(double dt_limit) {
     const double half = 0.5 * tau;
     p_.S[i] = s + half * deriv_next_.dS[i];
     p_.eps[i] = e + half * deriv_next_.deps[i];
-    if (p_.eps[i] < std::sqrt(1.0 + p_.S[i].squaredNorm()) * (1.0 - kColdTolerance)) ++outside;
+    if (below_cold_limit(p_.S[i], p_.eps[i])) ++outside;
   }
   if (fail_next_last_kick_) {
     fail_next_last_kick_ = false;
@@ -212,9 +212,6 @@ void Simulation<PhysicsT>::choose_rungs(const ParticleMask& which, BlockSchedule
   std::vector<std::int64_t>& rung = rung_start_;
   rung.resize(nr);
   const int coarsest = BlockSchedule::coarsest_rung_at(tick);
-  const auto below_cold_limit = [&](const V& S, double eps) {
-    return eps < std::sqrt(1.0 + S.squaredNorm()) * (1.0 - kColdTolerance);
-  };
   for (std::size_t i = 0; i < nr; ++i) {
     if (!which[i]) continue;
     const double want = tick == 0 ? rung_want_[i] : cycle_scale_ * block_step_limit(i);
@@ -222,9 +219,9 @@ void Simulation<PhysicsT>::choose_rungs(const ParticleMask& which, BlockSchedule
     for (;; ++r) {
       const double dt = schedule_.step_of_rung(r);
       const bool inside =
-          !below_cold_limit(s0_[i] + (0.5 * dt) * deriv_.dS[i],
-                            e0_[i] + (0.5 * dt) * deriv_.deps[i]) &&
-          !below_cold_limit(s0_[i] + dt * deriv_.dS[i], e0_[i] + dt * deriv_.deps[i]);
+          !below_cold_limit<D>(s0_[i] + (0.5 * dt) * deriv_.dS[i],
+                               e0_[i] + (0.5 * dt) * deriv_.deps[i]) &&
+          !below_cold_limit<D>(s0_[i] + dt * deriv_.dS[i], e0_[i] + dt * deriv_.deps[i]);
       if (inside) break;
       if (r >= BlockSchedule::kMaxRung) {
         std::ostringstream msg;

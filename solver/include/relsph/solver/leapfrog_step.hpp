@@ -46,8 +46,8 @@ double Simulation<PhysicsT>::leapfrog_step(double dt_limit) {
     k0_.assign(p_.K.begin(), p_.K.begin() + static_cast<long>(nr));
     switch_start_ = switch_;
   }
-  const auto below_cold_limit = [&](std::size_t i, const V& S, double eps) {
-    return !p_.frozen[i] && eps < std::sqrt(1.0 + S.squaredNorm()) * (1.0 - kColdTolerance);
+  const auto leaves_set = [&](std::size_t i, const V& S, double eps) {
+    return !p_.frozen[i] && below_cold_limit(S, eps);
   };
   double dt = step_size(dt_limit, dt_limit);
   for (int attempt = 0;; ++attempt) {
@@ -59,8 +59,8 @@ double Simulation<PhysicsT>::leapfrog_step(double dt_limit) {
     for (std::size_t i = 0; i < nr; ++i) {
       s_half_[i] = s0_[i] + half * deriv_.dS[i];
       e_half_[i] = e0_[i] + half * deriv_.deps[i];
-      if (below_cold_limit(i, s_half_[i], e_half_[i]) ||
-          below_cold_limit(i, s0_[i] + dt * deriv_.dS[i], e0_[i] + dt * deriv_.deps[i]))
+      if (leaves_set(i, s_half_[i], e_half_[i]) ||
+          leaves_set(i, s0_[i] + dt * deriv_.dS[i], e0_[i] + dt * deriv_.deps[i]))
         ++outside;
     }
     if (outside == 0) {
@@ -81,7 +81,7 @@ double Simulation<PhysicsT>::leapfrog_step(double dt_limit) {
       for (std::size_t i = 0; i < nr; ++i) {
         p_.S[i] = s_half_[i] + half * deriv_next_.dS[i];
         p_.eps[i] = e_half_[i] + half * deriv_next_.deps[i];
-        if (below_cold_limit(i, p_.S[i], p_.eps[i])) ++outside;
+        if (leaves_set(i, p_.S[i], p_.eps[i])) ++outside;
       }
       if (outside == 0) break;
     }

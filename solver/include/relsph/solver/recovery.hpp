@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "relsph/solver/eos.hpp"
+#include "relsph/solver/vector.hpp"
 
 namespace relsph::solver {
 
@@ -29,6 +30,13 @@ struct Primitive {
 /// Relative size, in units of eps, of the round-off in the data within which a state just
 /// below the cold limit is accepted as cold.
 inline constexpr double kColdTolerance = 64.0 * std::numeric_limits<double>::epsilon();
+
+/// Whether (S, eps) lies below the flat cold limit eps >= sqrt(1 + S^2) beyond that round-off:
+/// the integrators' check that a stage or kick left the admissible set.
+template <int D>
+inline bool below_cold_limit(const Vec<D>& S, double eps) {
+  return eps < std::sqrt(1.0 + S.squaredNorm()) * (1.0 - kColdTolerance);
+}
 
 namespace detail {
 /// The residual f(y) of the recovery and its derivative. Generic EOS: through P(n, y).

@@ -54,7 +54,7 @@ double Simulation<PhysicsT>::runge_kutta_step(double dt_limit) {
         const V s_euler = p_.S[i] + dt * deriv_.dS[i];
         const double e_euler = p_.eps[i] + dt * deriv_.deps[i];
         if constexpr (!curved) {
-          if (e_euler < std::sqrt(1.0 + s_euler.squaredNorm()) * (1.0 - kColdTolerance)) ++outside;
+          if (below_cold_limit(s_euler, e_euler)) ++outside;
         }
         p_.x[i] = a * x0_[i] + b * (p_.x[i] + dt * p_.v[i]);
         p_.S[i] = a * s0_[i] + b * s_euler;
