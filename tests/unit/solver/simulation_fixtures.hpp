@@ -1,8 +1,10 @@
 #pragma once
 // Shared set-ups of the Simulation tests (test_simulation.cpp, test_leapfrog.cpp): a uniform
 // 1-D lattice and the solver parameters of a unit box.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <random>
 
 #include "relsph/solver/simulation.hpp"
 
@@ -26,6 +28,21 @@ inline ParticleSet<1> lattice_1d(std::size_t n, double xmin, double xmax, double
     p.frozen[i] = 0;
     p.id[i] = static_cast<std::int64_t>(i);
     p.K[i] = 0.5;
+  }
+  return p;
+}
+
+/// A lattice of n particles on [0, 1] with random velocities in (-vmax, vmax) and pressures in
+/// (0.1, 10), drawn per particle in that order from a generator seeded with `seed`.
+inline ParticleSet<1> random_flow_1d(std::size_t n, unsigned seed, double vmax) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> vel(-vmax, vmax);
+  std::uniform_real_distribution<double> pres(0.1, 10.0);
+  ParticleSet<1> p = lattice_1d(n, 0.0, 1.0, 1.0, 1.0, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.v[i][0] = vel(rng);
+    p.gamma[i] = 1.0 / std::sqrt(1.0 - p.v[i][0] * p.v[i][0]);
+    p.P[i] = pres(rng);
   }
   return p;
 }

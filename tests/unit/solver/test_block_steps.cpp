@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -175,15 +174,8 @@ TEST(BlockSteps, DoNotDependOnTheThreadCount) {
 // Shocks everywhere (pressures 1e-3 to 1e3, |v| up to 0.9) and rungs 4 apart make the sums drift:
 // sum nu S by 1.9e-4 and sum nu eps by 4.3e-4 of the energy over the run (3e-16 on one rung).
 TEST(BlockSteps, TheirStateFollowsTheParticleOrder) {
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> vel(-0.9, 0.9);
-  std::uniform_real_distribution<double> pres(0.1, 10.0);
-  ParticleSet<1> p = lattice_1d(200, 0.0, 1.0, 1.0, 1.0, 1.0);
-  for (std::size_t i = 0; i < 200; ++i) {
-    p.v[i][0] = vel(rng);
-    p.gamma[i] = 1.0 / std::sqrt(1.0 - p.v[i][0] * p.v[i][0]);
-    p.P[i] = i < 100 ? 100.0 * pres(rng) : 0.01 * pres(rng);
-  }
+  ParticleSet<1> p = random_flow_1d(200, 5, 0.9);
+  for (std::size_t i = 0; i < 200; ++i) p.P[i] *= i < 100 ? 100.0 : 0.01;
   SolverParams s = params_1d(BoundaryKind::Periodic, BoundaryKind::Periodic);
   s.integrator = "leapfrog";
   s.cfl = 0.5;

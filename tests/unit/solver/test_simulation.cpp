@@ -235,15 +235,7 @@ using namespace relsph::solver::sim_test;
 // sums are its own; reductions are min/max or integer counts), so results are bitwise equal.
 TEST(Simulation, ResultsDoNotDependOnTheThreadCount) {
   const auto run = [](int threads, const char* integrator) {
-    std::mt19937_64 rng(11);
-    std::uniform_real_distribution<double> vel(-0.8, 0.8);
-    std::uniform_real_distribution<double> pres(0.1, 10.0);
-    ParticleSet<1> p = lattice_1d(300, 0.0, 1.0, 1.0, 1.0, 1.0);
-    for (std::size_t i = 0; i < 300; ++i) {
-      p.v[i][0] = vel(rng);
-      p.gamma[i] = 1.0 / std::sqrt(1.0 - p.v[i][0] * p.v[i][0]);
-      p.P[i] = pres(rng);
-    }
+    ParticleSet<1> p = random_flow_1d(300, 11, 0.8);
     SolverParams s = params_1d(BoundaryKind::Periodic, BoundaryKind::Periodic);
     s.threads = threads;
     s.integrator = integrator;

@@ -238,93 +238,14 @@ class Simulation {
     if (reordered) ++counters_.resorts;
   }
 
-  Reach reach() const {
-    return ghost_reach(
-        p_, params_.domain, [&](std::size_t i) { return Kernel::support * p_.h[i]; },
-        params_.threads);
-  }
-
-  // Ghosts depend on h (their reach) and h on the ghosts (the density sums): the ghosts are made
-  // with a margin over the reach of the previous h, and made again, wider, if the new h needs it.
-  void prepare_density(const ParticleMask* due = nullptr) {
-    Reach have = reach();
-    for (int attempt = 0;; ++attempt) {
-      const double margin = 1.25 * (1 << attempt);
-      Reach built = have;
-      for (int d = 0; d < D; ++d) {
-        built.lower[d] *= margin;
-        built.upper[d] *= margin;
-      }
-      ghosts_.build(p_, params_.domain, built, with_omega, with_K);
-      nb_.build(p_.x, p_.size(), params_.threads);
-      if constexpr (!Neighbours<D>::reuses_candidates) {
-        // One traversal per stage: the pair lists, made for the last h with the density's slack,
-        // serve the density iteration and, trimmed, the force loops (prepare_stage).
-        GhostBuilder<D>::copy_from_sources(p_, GhostCopy::Density);
-        radius_.resize(p_.size());
-        for (std::size_t i = 0; i < p_.size(); ++i)
-          radius_[i] = kCandidateSlack * Kernel::support * p_.h[i];
-        nb_.build_symmetric(radius_, p_.n_real, params_.threads);
-      }
-      if constexpr (Neighbours<D>::reuses_candidates)
-        ranges_.assign(p_.size(), typename Neighbours<D>::Candidates{});
-      const DensityStats stats = solve_density<Kernel, D, Physics::grad_h>(
-          p_, nb_, params_.eta, params_.threads,
-          Neighbours<D>::reuses_candidates ? &ranges_ : nullptr, due);
-      counters_.density_iterations += stats.iterations;
-      const Reach need = reach();
-      check_support_fits_period(p_, params_.domain, Kernel::support, t_, steps_ == 0);
-      bool covered = true;
-      for (int d = 0; d < D; ++d) {
-        const Axis& ax = params_.domain.axis[static_cast<std::size_t>(d)];
-        covered = covered && (need.lower[d] <= built.lower[d] || !ax.lower_has_ghosts()) &&
-                  (need.upper[d] <= built.upper[d] || !ax.upper_has_ghosts());
-        have.lower[d] = std::max(have.lower[d], need.lower[d]);
-        have.upper[d] = std::max(have.upper[d], need.upper[d]);
-      }
-      if (covered) break;
-      if (attempt > 6) throw NumericalError("ghost region could not cover the kernel supports");
-    }
-    GhostBuilder<D>::copy_from_sources(p_, GhostCopy::Density);
-  }
-
-  void recover_primitives(const ParticleMask* due = nullptr) {
-    const RecoveryTally tally = solver::recover_primitives<Physics>(
-        eos_, p_, metric_points_.points(), params_.threads, t_, steps_, due);
-    counters_.recovery_iterations += tally.iterations;
-    counters_.cold_floor += tally.cold_floor;
-    counters_.recoveries += tally.recoveries;
-    GhostBuilder<D>::copy_from_sources(p_, GhostCopy::State);
-  }
-
+  // Stage preparation (stage_preparation.hpp): ghosts, density and h, primitives, pair lists.
+  Reach reach() const;
+  void prepare_density(const ParticleMask* due = nullptr);
+  void recover_primitives(const ParticleMask* due = nullptr);
   /// `block` (block time steps): only its due particles' density and primitives, and the switch
-  /// of its active ones.
+  /// of its active ones (stage_preparation.hpp).
   bool prepare_stage(bool first_stage, double stage_time, bool check_admissible = false,
-                     const BlockMasks* block = nullptr) {
-    const ParticleMask* due = block ? block->due : nullptr;
-    prepare_density(due);
-    update_metric(stage_time);
-    if constexpr (curved) {
-      if (check_admissible && !metric_points_.admissible(p_, params_.threads)) return false;
-    } else {
-      (void)check_admissible;
-    }
-    recover_primitives(due);
-    radius_.resize(p_.size());
-    for (std::size_t i = 0; i < p_.size(); ++i) radius_[i] = Kernel::support * p_.h[i];
-    if constexpr (Neighbours<D>::reuses_candidates) {
-      nb_.build_symmetric(radius_, p_.n_real, params_.threads, &ranges_);
-    } else if (nb_.lists_cover(radius_)) {
-      nb_.compact(radius_, params_.threads);
-    } else {
-      nb_.build_symmetric(radius_, p_.n_real, params_.threads);
-    }
-    if constexpr (with_K) {
-      if (first_stage)
-        switch_.update(p_, nb_, params_.dissipation, dt_prev_, params_.threads, block);
-    }
-    return true;
-  }
+                     const BlockMasks* block = nullptr);
 
   // The metric at every particle (ghosts included) at the stage's time; nothing in flat space.
   void update_metric(double stage_time) {
@@ -428,7 +349,8 @@ class Simulation {
 
 }  // namespace relsph::solver
 
-// The integrators, defined out of the class (one file each).
-#include "relsph/solver/block_leapfrog.hpp"    // IWYU pragma: keep
-#include "relsph/solver/leapfrog_step.hpp"     // IWYU pragma: keep
-#include "relsph/solver/runge_kutta_step.hpp"  // IWYU pragma: keep
+// The integrators and the stage preparation, defined out of the class (one file each).
+#include "relsph/solver/block_leapfrog.hpp"     // IWYU pragma: keep
+#include "relsph/solver/leapfrog_step.hpp"      // IWYU pragma: keep
+#include "relsph/solver/runge_kutta_step.hpp"   // IWYU pragma: keep
+#include "relsph/solver/stage_preparation.hpp"  // IWYU pragma: keep
