@@ -31,6 +31,10 @@ namespace relsph::solver {
 /// The cycle's shortest step as a fraction of the shortest particle limit (begin_block_cycle).
 inline constexpr double kCycleMargin = 0.9;
 
+/// The limiter's sweeps settle in a few (a rung changes by kRungGap per neighbour); this many
+/// means a fault, and stops the run.
+inline constexpr int kMaxLimiterSweeps = 64;
+
 template <class PhysicsT>
 double Simulation<PhysicsT>::block_leapfrog_step(double dt_limit) {
   using Tick = BlockSchedule::Tick;
@@ -211,9 +215,9 @@ void Simulation<PhysicsT>::choose_rungs(const ParticleMask& which, BlockSchedule
   const std::size_t nr = p_.n_real;
   std::vector<std::int64_t>& rung = rung_start_;
   rung.resize(nr);
+  list_members(which);
   const int coarsest = BlockSchedule::coarsest_rung_at(tick);
-  for (std::size_t i = 0; i < nr; ++i) {
-    if (!which[i]) continue;
+  for (const std::size_t i : members_) {
     const double want = tick == 0 ? rung_want_[i] : cycle_scale_ * block_step_limit(i);
     int r = std::max(coarsest, schedule_.rung_for(want));
     for (;; ++r) {
@@ -232,25 +236,37 @@ void Simulation<PhysicsT>::choose_rungs(const ParticleMask& which, BlockSchedule
     }
     rung[i] = r;
   }
-  // The limiter, iterated (a finer rung only helps admissibility: the states of a shorter step
-  // lie between those checked above).
+  // The limiter, iterated to its fixed point (a finer rung only helps admissibility: the states
+  // of a shorter step lie between those checked above). A rung only ever gets finer, so the
+  // fixed point does not depend on the order of the sweeps; they alternate in direction, so that
+  // a rung propagates along a chain of neighbours in either direction within one sweep.
   const auto rung_of = [&](std::size_t b) -> std::int64_t {
     return which[b] ? rung[b] : schedule_.rung(b);
   };
-  for (int sweep = 0; sweep < 64; ++sweep) {
-    bool changed = false;
-    for (std::size_t i = 0; i < nr; ++i) {
-      if (!which[i]) continue;
-      std::int64_t r = rung[i];
-      for_each_neighbour(i, [&](std::size_t b) {
-        if (!p_.frozen[b]) r = std::max<std::int64_t>(r, rung_of(b) - BlockSchedule::kRungGap);
-      });
-      if (r != rung[i]) {
-        rung[i] = r;
-        changed = true;
-      }
+  bool changed = true;
+  const auto relax = [&](std::size_t i) {
+    std::int64_t r = rung[i];
+    for_each_neighbour(i, [&](std::size_t b) {
+      if (!p_.frozen[b]) r = std::max<std::int64_t>(r, rung_of(b) - BlockSchedule::kRungGap);
+    });
+    if (r != rung[i]) {
+      rung[i] = r;
+      changed = true;
     }
-    if (!changed) break;
+  };
+  for (int sweep = 0; changed; ++sweep) {
+    if (sweep == kMaxLimiterSweeps) {
+      std::ostringstream msg;
+      msg << "step " << steps_ << " at t = " << t_ << ": the block steps' neighbour limiter did "
+          << "not settle in " << kMaxLimiterSweeps << " sweeps";
+      throw NumericalError(msg.str());
+    }
+    changed = false;
+    if (sweep % 2 == 0) {
+      for (auto it = members_.begin(); it != members_.end(); ++it) relax(*it);
+    } else {
+      for (auto it = members_.rbegin(); it != members_.rend(); ++it) relax(*it);
+    }
   }
 }
 
@@ -259,9 +275,8 @@ void Simulation<PhysicsT>::choose_rungs(const ParticleMask& which, BlockSchedule
 /// neighbours.
 template <class PhysicsT>
 void Simulation<PhysicsT>::begin_block_steps(const ParticleMask& which) {
-  const std::size_t nr = p_.n_real;
-  for (std::size_t i = 0; i < nr; ++i) {
-    if (!which[i]) continue;
+  list_members(which);
+  for (const std::size_t i : members_) {
     const int r = static_cast<int>(rung_start_[i]);
     const double dt = schedule_.step_of_rung(r);
     s_half_[i] = s0_[i] + (0.5 * dt) * deriv_.dS[i];
@@ -271,15 +286,21 @@ void Simulation<PhysicsT>::begin_block_steps(const ParticleMask& which) {
     p_.eps[i] = e_half_[i];
   }
   recover_primitives(&which);
-  for (std::size_t i = 0; i < nr; ++i)
-    if (which[i]) v_drift_[i] = p_.v[i];
-  for (std::size_t i = 0; i < nr; ++i) {
-    if (!which[i]) continue;
+  for (const std::size_t i : members_) {
+    v_drift_[i] = p_.v[i];
     const int r = schedule_.rung(i);
     for_each_neighbour(i, [&](std::size_t b) {
       if (!which[b] && !p_.frozen[b]) schedule_.wake(b, r);
     });
   }
+}
+
+/// members_: the indices of the particles in `which`, in order.
+template <class PhysicsT>
+void Simulation<PhysicsT>::list_members(const ParticleMask& which) {
+  members_.clear();
+  for (std::size_t i = 0; i < p_.n_real; ++i)
+    if (which[i]) members_.push_back(i);
 }
 
 /// Every pair partner of an active particle must have been due (its density and primitives of

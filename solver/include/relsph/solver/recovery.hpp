@@ -117,12 +117,10 @@ Primitive recover(const Eos& eos, double N, double S2, double eps, double y_gues
       if (!(next > 0.0) && lo == 0.0 && !cold_checked && at_cold_limit()) return out;
       next = 0.5 * (lo + hi);
     }
-    const bool converged = std::abs(next - y) <= 1e-15 * y || hi - lo <= 1e-15 * hi;
+    // Converged: the next step moves y by less than 1e-15 y (or the bracket is that small), so y
+    // is at the root to that round-off, and gamma, n and P are those evaluated at y.
+    if (std::abs(next - y) <= 1e-15 * y || hi - lo <= 1e-15 * hi) break;
     y = next;
-    if (converged) {
-      residual(y, dfdy, gamma, n, P);
-      break;
-    }
     if (it == 200) out.status = RecoveryStatus::Failed;
   }
   out.y = y;

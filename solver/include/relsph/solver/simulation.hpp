@@ -283,6 +283,7 @@ class Simulation {
   void begin_block_cycle(double dt_limit);
   void choose_rungs(const ParticleMask& which, BlockSchedule::Tick tick);
   void begin_block_steps(const ParticleMask& which);
+  void list_members(const ParticleMask& which);
   void mark_due();
   void check_partners_due() const;
   double block_step_limit(std::size_t i) const;
@@ -327,6 +328,7 @@ class Simulation {
   std::vector<double> elapsed_;           ///< the active particles' steps ending now
   std::vector<double> rung_want_;         ///< cycle start: each particle's own step limit
   std::vector<std::int64_t> rung_start_;  ///< the rungs choose_rungs gives begin_block_steps
+  std::vector<std::size_t> members_;      ///< scratch: the particles of a mask (list_members)
   std::vector<V> v_drift_;                ///< the velocity of the half-kicked state (the drift's)
   ParticleSet<D> p_cycle_;                ///< the cycle's start, for a retry at half its length
   Derivatives<D> deriv_cycle_;
