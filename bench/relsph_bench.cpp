@@ -280,6 +280,7 @@ int main(int argc, char** argv) {
       ->Apply(multi_d_sizes_3d);
   // The same advection flat, in the gauge wave, and the stationary flow of the static lapse.
   const std::vector<std::string> flat_sine{"physics.gamma=\"5/3\"",
+                                           "physics.gradient=\"kernel\"",
                                            "dissipation.scheme=\"none\"",
                                            "dissipation.reconstruction=\"none\"",
                                            "time.courant_speed=\"lab\"",

@@ -39,6 +39,7 @@ Scene build_scene(toml::table root, const std::string& origin,
   s.eta = r.number("physics.eta", 1.5);
   require(s.eta >= 1.0 && s.eta <= 3.0, r, "physics.eta", "must lie in [1, 3]");
   s.grad_h = r.boolean("physics.grad_h", true);
+  s.gradient = r.choice("physics.gradient", "kernel", {"kernel", "integral"});
 
   read_dissipation(s, r);
 

@@ -28,7 +28,8 @@ const Schema& scene_schema() {
                           {"gamma", {Kind::NumberOrFraction, nullptr}},
                           {"kernel", string()},
                           {"eta", number()},
-                          {"grad_h", boolean()}});
+                          {"grad_h", boolean()},
+                          {"gradient", string()}});
     s["dissipation"] = table({{"scheme", string()},
                               {"K", number()},
                               {"K_min", number()},

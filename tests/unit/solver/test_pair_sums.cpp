@@ -96,11 +96,25 @@ std::vector<SlopeMatrix<D>> brute_force_slopes(const ParticleSet<D>& images) {
   return slopes;
 }
 
+// C_a of the integral-approach gradients of every image by its own brute-force sum over all
+// images (integral_gradients.hpp), which checks the ghosts' copies with mirror reversals too.
+template <class Kernel, int D>
+std::vector<IntegralMatrix<D>> brute_force_integral_matrices(const ParticleSet<D>& images) {
+  std::vector<IntegralMatrix<D>> out(images.size());
+  for (std::size_t a = 0; a < images.size(); ++a) {
+    IntegralMatrix<D> moment = IntegralMatrix<D>::Zero();
+    for (std::size_t b = 0; b < images.size(); ++b)
+      integral_moment_pair<Kernel, D>(images, a, 1.0 / images.h[a], b, moment);
+    out[a] = moment.inverse();
+  }
+  return out;
+}
+
 template <int D>
 void compare_with_brute_force(const Domain& dom, int side, unsigned seed,
                               SlopeLimiter reconstruction = SlopeLimiter::None,
                               CourantSpeed courant = CourantSpeed::Lab,
-                              double reconstruction_mach = 0.0) {
+                              double reconstruction_mach = 0.0, bool integral = false) {
   using Phys = Switched<D>;
   using Kernel = typename Phys::Kernel;
   using Ops = KernelOps<Kernel, D>;
@@ -111,6 +125,7 @@ void compare_with_brute_force(const Domain& dom, int side, unsigned seed,
   params.dissipation.reconstruction = reconstruction;
   params.dissipation.reconstruction_mach = reconstruction_mach;
   params.courant_speed = courant;
+  params.integral_gradients = integral;
   Simulation<Phys> sim(IdealGasEos{5.0 / 3.0}, params, random_state<D>(side, seed));
   const Derivatives<D> rates = sim.evaluate_rates();
   const ParticleSet<D>& p = sim.particles();
@@ -120,8 +135,10 @@ void compare_with_brute_force(const Domain& dom, int side, unsigned seed,
   const ParticleSet<D> images = all_images(real, dom);
   ForceFactors<D> factors;
   factors.flow_courant = courant == CourantSpeed::Flow;
+  factors.integral_gradients = integral;
   compute_force_factors<Phys>(images, factors, 1);
   if (reconstruction != SlopeLimiter::None) factors.slopes = brute_force_slopes<Kernel, D>(images);
+  if (integral) factors.integral = brute_force_integral_matrices<Kernel, D>(images);
   DissipationParams diss = params.dissipation;
 
   std::size_t checked_pairs = 0;
@@ -222,6 +239,25 @@ TEST(PairSums, EqualBruteForceWithReconstructionLimitedDissipation) {
   compare_with_brute_force<1>(line, 40, 11, SlopeLimiter::Minmod);
 }
 
+// The integral-approach gradients of the pressure terms (C at every particle, its ghost copies
+// with mirror reversals, the pair terms), with the reconstruction-limited dissipation beside them.
+TEST(PairSums, EqualBruteForceWithIntegralGradients) {
+  compare_with_brute_force<1>(periodic_box(1), 40, 20, SlopeLimiter::None, CourantSpeed::Lab, 0.0,
+                              true);
+  compare_with_brute_force<2>(periodic_box(2), 14, 21, SlopeLimiter::None, CourantSpeed::Flow, 0.0,
+                              true);
+  Domain two = periodic_box(2);
+  two.axis[1] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
+  compare_with_brute_force<2>(two, 14, 22, SlopeLimiter::VanLeer, CourantSpeed::Lab, 0.0, true);
+  Domain three = periodic_box(3);
+  three.axis[0] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Open};
+  three.axis[2] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
+  compare_with_brute_force<3>(three, 7, 23, SlopeLimiter::None, CourantSpeed::Lab, 0.0, true);
+  Domain line;
+  line.axis[0] = {0.0, 1.0, BoundaryKind::Wall, BoundaryKind::Wall};
+  compare_with_brute_force<1>(line, 40, 24, SlopeLimiter::None, CourantSpeed::Lab, 0.0, true);
+}
+
 // The limiter's compression floor (dissipation.reconstruction_mach): f_ab from both particles'
 // line-of-sight velocities and sound speeds, mirror images' velocities reversed.
 TEST(PairSums, EqualBruteForceWithTheCompressionFloor) {
@@ -282,6 +318,83 @@ void compression_floor_conserves_and_acts(int side, unsigned seed) {
 TEST(PairSums, CompressionFloorConservesAndActs) {
   compression_floor_conserves_and_acts<1>(40, 20);
   compression_floor_conserves_and_acts<2>(14, 21);
+}
+
+// The integral-approach gradients keep the pair terms antisymmetric: in a periodic box the rates
+// sum to zero (sum nu dS/dt, sum nu deps/dt to round-off), and they are not the kernel
+// gradients' (the option acts). A pair term that took C_a for both partners fails the first.
+template <int D>
+void integral_gradients_conserve_and_act(int side, unsigned seed) {
+  using Phys = Switched<D>;
+  const auto rates = [&](bool integral) {
+    SolverParams params;
+    params.eta = 1.2;
+    params.domain = periodic_box(D);
+    params.integral_gradients = integral;
+    Simulation<Phys> sim(IdealGasEos{5.0 / 3.0}, params, random_state<D>(side, seed));
+    const Derivatives<D> d = sim.evaluate_rates();
+    const ParticleSet<D>& p = sim.particles();
+    Vec<D> sum_s = Vec<D>::Zero();
+    Vec<D> abs_s = Vec<D>::Zero();
+    double sum_e = 0.0;
+    double abs_e = 0.0;
+    for (std::size_t i = 0; i < p.n_real; ++i) {
+      sum_s += p.nu[i] * d.dS[i];
+      abs_s += (p.nu[i] * d.dS[i]).cwiseAbs();
+      sum_e += p.nu[i] * d.deps[i];
+      abs_e += std::abs(p.nu[i] * d.deps[i]);
+    }
+    for (int k = 0; k < D; ++k) EXPECT_LT(std::abs(sum_s[k]), 1e-13 * abs_s[k]);
+    EXPECT_LT(std::abs(sum_e), 1e-13 * abs_e);
+    return std::vector<Vec<D>>(d.dS.begin(), d.dS.begin() + static_cast<long>(p.n_real));
+  };
+  const auto kernel = rates(false);
+  const auto integral = rates(true);
+  double changed = 0.0;
+  double scale = 0.0;
+  for (std::size_t i = 0; i < kernel.size(); ++i) {
+    changed = std::max(changed, (integral[i] - kernel[i]).norm());
+    scale = std::max(scale, kernel[i].norm());
+  }
+  EXPECT_GT(changed, 1e-2 * scale);
+}
+
+// Neighbours on a line do not span the plane: the moment has no inverse, and the run stops with
+// a diagnosis naming the particle instead of dividing by zero.
+TEST(PairSums, IntegralGradientsRefuseNeighboursOnALine) {
+  ParticleSet<2> p;
+  p.resize(5, false, true);
+  for (std::size_t i = 0; i < 5; ++i) {
+    p.x[i] = Vec<2>(0.1 * static_cast<double>(i), 0.5);
+    p.nu[i] = 1.0;
+    p.N[i] = 1.0;
+    p.h[i] = 0.1;
+    p.id[i] = static_cast<std::int64_t>(i + 7);
+  }
+  IntegralMatrix<2> moment = IntegralMatrix<2>::Zero();
+  for (std::size_t b = 0; b < 5; ++b)
+    integral_moment_pair<CubicSpline<2>, 2>(p, 2, 10.0, b, moment);
+  EXPECT_GT(moment.trace(), 0.0);
+  try {
+    invert_integral_moment<2>(moment, p, 2);
+    ADD_FAILURE() << "a moment of neighbours on a line was inverted";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("particle 9"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("do not span 2 dimensions"), std::string::npos)
+        << e.what();
+  }
+  p.x[3][1] = 0.55;  // one neighbour off the line: the moment has an inverse
+  moment.setZero();
+  for (std::size_t b = 0; b < 5; ++b)
+    integral_moment_pair<CubicSpline<2>, 2>(p, 2, 10.0, b, moment);
+  const IntegralMatrix<2> c = invert_integral_moment<2>(moment, p, 2);
+  EXPECT_LT((c * moment - IntegralMatrix<2>::Identity()).norm(), 1e-12);
+}
+
+TEST(PairSums, IntegralGradientsConserveAndAct) {
+  integral_gradients_conserve_and_act<1>(40, 25);
+  integral_gradients_conserve_and_act<2>(14, 26);
+  integral_gradients_conserve_and_act<3>(7, 27);
 }
 
 // The Courant speed relative to the flow (time.courant_speed = "flow"): the pair's closing signal

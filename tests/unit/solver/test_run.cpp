@@ -207,16 +207,19 @@ namespace {
 // equations conserve the angular momentum J about the vortex's moving centre exactly (Noether:
 // the SPH Lagrangian is invariant under rotations), and RK3 leaves a drift of third order in dt.
 // With open faces (no periodic seam, which breaks the rotational symmetry) over t = 4 at
-// resolution 4: the drift must fall by ~8 when C_cfl halves.
+// resolution 4: the drift must fall by ~8 when C_cfl halves. With the kernel gradient (the scene
+// takes the integral-approach gradients, whose pressure terms are not central:
+// integral_gradients.hpp).
 TEST(Run, VortexConservesAngularMomentumToThirdOrderInTheStep) {
   const std::filesystem::path scene_file =
       std::filesystem::path(RELSPH_SCENE_DIR) / "vortex_boosted_2d.toml";
-  const auto drift_at = [&](const char* cfl) {
+  const auto drift_at = [&](const char* cfl, const char* gradient = "\"kernel\"") {
     RunOptions o;
     o.particles = 4;
-    const Scene scene =
-        load_scene(scene_file, {"domain.left=open", "domain.right=open", "domain.bottom=open",
-                                "domain.top=open", "time.t_end=4", std::string("time.cfl=") + cfl});
+    const Scene scene = load_scene(
+        scene_file, {"domain.left=open", "domain.right=open", "domain.bottom=open",
+                     "domain.top=open", "time.t_end=4", std::string("physics.gradient=") + gradient,
+                     std::string("time.cfl=") + cfl});
     return run_scene(scene, o).drift_angular_momentum;
   };
   const double coarse = drift_at("0.6");
@@ -224,6 +227,13 @@ TEST(Run, VortexConservesAngularMomentumToThirdOrderInTheStep) {
   EXPECT_LT(coarse, 1e-4);
   EXPECT_GT(coarse / fine, 6.0) << coarse << " " << fine;
   EXPECT_LT(coarse / fine, 10.0) << coarse << " " << fine;
+  // The integral-approach gradients' drift is the semi-discrete equations' own (2.4e-4 measured,
+  // the same at both steps), not the integrator's.
+  const double integral_coarse = drift_at("0.6", "\"integral\"");
+  const double integral_fine = drift_at("0.3", "\"integral\"");
+  EXPECT_LT(integral_coarse, 5e-4);
+  EXPECT_GT(integral_fine, 1e-4);
+  EXPECT_NEAR(integral_coarse / integral_fine, 1.0, 0.1) << integral_coarse << " " << integral_fine;
   // Not measured where it means nothing.
   RunOptions o;
   o.particles = 100;

@@ -102,6 +102,9 @@ TEST(Scene, BadValuesNameTheKeyAndValue) {
   const std::string e = error_of(kScene, {"physics.kernel=quintic"});
   EXPECT_NE(e.find("physics.kernel"), std::string::npos) << e;
   EXPECT_NE(e.find("quintic"), std::string::npos) << e;
+  const std::string gr = error_of(kScene, {"physics.gradient=\"matrix\""});
+  EXPECT_NE(gr.find("physics.gradient"), std::string::npos) << gr;
+  EXPECT_NE(gr.find("matrix"), std::string::npos) << gr;
   const std::string v = error_of(kScene, {"initial.left.v=1.5"});
   EXPECT_NE(v.find("initial.left.v"), std::string::npos) << v;
   EXPECT_NE(v.find("1.5"), std::string::npos) << v;

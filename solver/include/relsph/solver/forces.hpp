@@ -59,7 +59,9 @@ void compute_force_factors(const ParticleSet<Physics::D>& p, ForceFactors<Physic
     f.hinv[i] = hinv;
     f.grad_norm[i] = Ops::norm(hinv) * hinv;
     double omega = 1.0;
-    if constexpr (Physics::grad_h) omega = p.omega[i];
+    if constexpr (Physics::grad_h) {
+      if (!f.integral_gradients) omega = p.omega[i];
+    }
     f.pressure_term[i] = p.P[i] / (p.N[i] * p.N[i] * omega);
     if constexpr (Physics::Metric::is_flat) {
       if constexpr (D == 1) {
@@ -110,6 +112,9 @@ void compute_derivatives(const ParticleSet<Physics::D>& p, const Nb& nb,
   const std::size_t nr = p.n_real;
   out.resize(nr);
   compute_force_factors<Physics>(p, factors, threads, due);
+  if (factors.integral_gradients) {
+    compute_integral_matrices<typename Physics::Kernel, D>(p, nb, factors.integral, threads, due);
+  }
   if constexpr (Physics::Dissipation::enabled) {
     if (diss.reconstruction != SlopeLimiter::None)
       compute_momentum_slopes<typename Physics::Kernel, D>(p, nb, Physics::Dissipation::evolves,

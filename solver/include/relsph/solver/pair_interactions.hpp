@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "relsph/solver/dissipation.hpp"
+#include "relsph/solver/integral_gradients.hpp"
 #include "relsph/solver/kernels.hpp"
 #include "relsph/solver/metric.hpp"
 #include "relsph/solver/metric_terms.hpp"
@@ -60,6 +61,10 @@ struct ForceFactors {
   bool flow_courant = false;
   std::vector<double> lambda_plus;
   std::vector<double> lambda_minus;
+  /// physics.gradient = "integral": the pressure terms take the matrix-corrected gradients of
+  /// integral_gradients.hpp, with C at every particle, and P/(N^2) without Omega.
+  bool integral_gradients = false;
+  std::vector<IntegralMatrix<D>> integral;
 };
 
 /// What the force loop holds of particle a while it visits a's neighbours.
@@ -72,7 +77,8 @@ struct ForceSelf {
   double grad_norm;
   double pressure_term;
   double inv_gamma2;
-  double w;  ///< enthalpy per baryon
+  double w;                                     ///< enthalpy per baryon
+  const IntegralMatrix<D>* integral = nullptr;  ///< C_a (integral gradients only)
 };
 
 /// Particle a's part of the pair terms, from the stage's factors.
@@ -86,7 +92,8 @@ inline ForceSelf<D> make_force_self(const ParticleSet<D>& p, const ForceFactors<
           f.grad_norm[a],
           f.pressure_term[a],
           1.0 / (p.gamma[a] * p.gamma[a]),
-          1.0 + p.y[a]};
+          1.0 + p.y[a],
+          f.integral_gradients ? &f.integral[a] : nullptr};
 }
 
 /// The sums of the force loop for particle a.
@@ -129,8 +136,17 @@ inline void force_pair(const ParticleSet<Physics::D>& p, const ForceFactors<Phys
   const double va_par = a.v.dot(e);
   const double vb_par = vb.dot(e);
   const double nu_b = p.nu[b];
-  sum.dS -= nu_b * (pa * dwa + pb * dwb) * e;
-  sum.deps -= nu_b * (pa * dwa * vb_par + pb * dwb * va_par);
+  if (a.integral != nullptr) {
+    // grad_a W_ab(h_a) -> C_a (r_b - r_a) W_ab(h_a), grad_a W_ab(h_b) -> C_b (r_b - r_a) W_ab(h_b)
+    // (integral_gradients.hpp; the normalisations as in C).
+    const V ga = -(*a.integral * r) * Kernel::shape(qa);
+    const V gb = -(f.integral[b] * r) * Kernel::shape(qb);
+    sum.dS -= nu_b * (pa * ga + pb * gb);
+    sum.deps -= nu_b * (pa * ga.dot(vb) + pb * gb.dot(a.v));
+  } else {
+    sum.dS -= nu_b * (pa * dwa + pb * dwb) * e;
+    sum.deps -= nu_b * (pa * dwa * vb_par + pb * dwb * va_par);
+  }
 
   // Signal speed from the extreme eigenvalues lambda+-, along the line of sight e (from b to a).
   double va_perp2 = 0.0;

@@ -309,6 +309,7 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
            {{"configuration", configuration_key(D, scene.kernel, scene.eos, scene.dissipation,
                                                 scene.grad_h, scene.metric.type)},
             {"metric", scene.metric.type},
+            {"gradient", scene.gradient},
             {"integrator", scene.integrator},
             {"block_levels", scene.block_levels},
             {"cfl", scene.cfl},

@@ -159,6 +159,8 @@ struct Scene {
   std::string kernel = "m4";
   double eta = 1.5;
   bool grad_h = true;
+  /// The gradient of the pressure terms: "kernel" (R10) or "integral" (integral_gradients.hpp).
+  std::string gradient = "kernel";
 
   std::string dissipation = "switch";  ///< none | constant | switch
   DissipationParams dissipation_params;

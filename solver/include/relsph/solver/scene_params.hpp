@@ -21,6 +21,7 @@ inline SolverParams solver_params(const Scene& scene, int threads, long count = 
   params.block_levels = scene.block_levels;
   params.block_cfl = scene.block_cfl;
   params.dissipation = scene.dissipation_params;
+  params.integral_gradients = scene.gradient == "integral";
   params.domain = domain_at_resolution(scene, count > 0 ? count : scene.initial.particles);
   params.threads = threads;
   params.thermal_from_profile = scene.initial.thermal == "entropy";

@@ -56,6 +56,8 @@ struct SolverParams {
   /// keep part of that accuracy (block_leapfrog.hpp).
   double block_cfl = 0.0;
   DissipationParams dissipation;
+  /// The pressure terms with the integral-approach gradients (integral_gradients.hpp).
+  bool integral_gradients = false;
   Domain domain;
   int threads = 1;
   /// Initial thermal state: false sets u from the given P and the summed density (uniform
@@ -121,6 +123,7 @@ class Simulation {
       factors_.metric = &metric_points_.points();
     }
     factors_.flow_courant = params_.courant_speed == CourantSpeed::Flow;
+    factors_.integral_gradients = params_.integral_gradients;
     p_.n_real = p_.x.size();
     p_.resize(p_.n_real, with_omega, with_K);
     if constexpr (with_omega) std::fill(p_.omega.begin(), p_.omega.end(), 1.0);
