@@ -13,6 +13,7 @@ add_library(relsph_verification
   src/trajectory_reference.cpp
   src/reference.cpp
   src/score.cpp
+  src/score_input.cpp
   src/shard.cpp
   src/verify_spec.cpp)
 add_library(relsph::verification ALIAS relsph_verification)

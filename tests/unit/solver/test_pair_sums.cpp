@@ -274,45 +274,55 @@ TEST(PairSums, EqualBruteForceWithTheCompressionFloor) {
   compare_with_brute_force<1>(line, 40, 19, SlopeLimiter::VanLeer, CourantSpeed::Lab, 0.3);
 }
 
+// The rates of random_state in a periodic box with `params` (its domain set here); checks that
+// they sum to zero (sum nu dS/dt = 0 and sum nu deps/dt = 0 to round-off, relative to the sum of
+// the absolute terms) and returns dS/dt of the real particles.
+template <int D>
+std::vector<Vec<D>> rates_summing_to_zero(SolverParams params, int side, unsigned seed) {
+  params.eta = 1.2;
+  params.domain = periodic_box(D);
+  Simulation<Switched<D>> sim(IdealGasEos{5.0 / 3.0}, params, random_state<D>(side, seed));
+  const Derivatives<D> d = sim.evaluate_rates();
+  const ParticleSet<D>& p = sim.particles();
+  Vec<D> sum_s = Vec<D>::Zero();
+  Vec<D> abs_s = Vec<D>::Zero();
+  double sum_e = 0.0;
+  double abs_e = 0.0;
+  for (std::size_t i = 0; i < p.n_real; ++i) {
+    sum_s += p.nu[i] * d.dS[i];
+    abs_s += (p.nu[i] * d.dS[i]).cwiseAbs();
+    sum_e += p.nu[i] * d.deps[i];
+    abs_e += std::abs(p.nu[i] * d.deps[i]);
+  }
+  for (int k = 0; k < D; ++k) EXPECT_LT(std::abs(sum_s[k]), 1e-13 * abs_s[k]);
+  EXPECT_LT(std::abs(sum_e), 1e-13 * abs_e);
+  return std::vector<Vec<D>>(d.dS.begin(), d.dS.begin() + static_cast<long>(p.n_real));
+}
+
+// The largest change of dS/dt between two sets of rates, relative to the largest of the first.
+template <int D>
+double largest_change(const std::vector<Vec<D>>& before, const std::vector<Vec<D>>& after) {
+  double changed = 0.0;
+  double scale = 0.0;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    changed = std::max(changed, (after[i] - before[i]).norm());
+    scale = std::max(scale, before[i].norm());
+  }
+  return changed / scale;
+}
+
 // With the floor on, the rates in a periodic box still sum to zero (sum nu dS/dt = 0 and
 // sum nu deps/dt = 0 to round-off: the factor is symmetric in the pair), and they differ from the
 // limiter's alone (the floor acts). A floor computed from one particle's sound speed twice, or
 // with the velocities swapped, fails one of the two.
 template <int D>
 void compression_floor_conserves_and_acts(int side, unsigned seed) {
-  using Phys = Switched<D>;
-  const auto rates = [&](double mach) {
-    SolverParams params;
-    params.eta = 1.2;
-    params.domain = periodic_box(D);
-    params.dissipation.reconstruction = SlopeLimiter::VanLeer;
-    params.dissipation.reconstruction_mach = mach;
-    Simulation<Phys> sim(IdealGasEos{5.0 / 3.0}, params, random_state<D>(side, seed));
-    const Derivatives<D> d = sim.evaluate_rates();
-    const ParticleSet<D>& p = sim.particles();
-    Vec<D> sum_s = Vec<D>::Zero();
-    Vec<D> abs_s = Vec<D>::Zero();
-    double sum_e = 0.0;
-    double abs_e = 0.0;
-    for (std::size_t i = 0; i < p.n_real; ++i) {
-      sum_s += p.nu[i] * d.dS[i];
-      abs_s += (p.nu[i] * d.dS[i]).cwiseAbs();
-      sum_e += p.nu[i] * d.deps[i];
-      abs_e += std::abs(p.nu[i] * d.deps[i]);
-    }
-    for (int k = 0; k < D; ++k) EXPECT_LT(std::abs(sum_s[k]), 1e-13 * abs_s[k]) << "M = " << mach;
-    EXPECT_LT(std::abs(sum_e), 1e-13 * abs_e) << "M = " << mach;
-    return std::vector<Vec<D>>(d.dS.begin(), d.dS.begin() + static_cast<long>(p.n_real));
-  };
-  const auto limiter_only = rates(0.0);
-  const auto with_floor = rates(0.3);
-  double changed = 0.0;
-  double scale = 0.0;
-  for (std::size_t i = 0; i < limiter_only.size(); ++i) {
-    changed = std::max(changed, (with_floor[i] - limiter_only[i]).norm());
-    scale = std::max(scale, limiter_only[i].norm());
-  }
-  EXPECT_GT(changed, 1e-3 * scale);
+  SolverParams params;
+  params.dissipation.reconstruction = SlopeLimiter::VanLeer;
+  const auto limiter_only = rates_summing_to_zero<D>(params, side, seed);
+  params.dissipation.reconstruction_mach = 0.3;
+  const auto with_floor = rates_summing_to_zero<D>(params, side, seed);
+  EXPECT_GT(largest_change<D>(limiter_only, with_floor), 1e-3);
 }
 
 TEST(PairSums, CompressionFloorConservesAndActs) {
@@ -325,38 +335,11 @@ TEST(PairSums, CompressionFloorConservesAndActs) {
 // gradients' (the option acts). A pair term that took C_a for both partners fails the first.
 template <int D>
 void integral_gradients_conserve_and_act(int side, unsigned seed) {
-  using Phys = Switched<D>;
-  const auto rates = [&](bool integral) {
-    SolverParams params;
-    params.eta = 1.2;
-    params.domain = periodic_box(D);
-    params.integral_gradients = integral;
-    Simulation<Phys> sim(IdealGasEos{5.0 / 3.0}, params, random_state<D>(side, seed));
-    const Derivatives<D> d = sim.evaluate_rates();
-    const ParticleSet<D>& p = sim.particles();
-    Vec<D> sum_s = Vec<D>::Zero();
-    Vec<D> abs_s = Vec<D>::Zero();
-    double sum_e = 0.0;
-    double abs_e = 0.0;
-    for (std::size_t i = 0; i < p.n_real; ++i) {
-      sum_s += p.nu[i] * d.dS[i];
-      abs_s += (p.nu[i] * d.dS[i]).cwiseAbs();
-      sum_e += p.nu[i] * d.deps[i];
-      abs_e += std::abs(p.nu[i] * d.deps[i]);
-    }
-    for (int k = 0; k < D; ++k) EXPECT_LT(std::abs(sum_s[k]), 1e-13 * abs_s[k]);
-    EXPECT_LT(std::abs(sum_e), 1e-13 * abs_e);
-    return std::vector<Vec<D>>(d.dS.begin(), d.dS.begin() + static_cast<long>(p.n_real));
-  };
-  const auto kernel = rates(false);
-  const auto integral = rates(true);
-  double changed = 0.0;
-  double scale = 0.0;
-  for (std::size_t i = 0; i < kernel.size(); ++i) {
-    changed = std::max(changed, (integral[i] - kernel[i]).norm());
-    scale = std::max(scale, kernel[i].norm());
-  }
-  EXPECT_GT(changed, 1e-2 * scale);
+  SolverParams params;
+  const auto kernel = rates_summing_to_zero<D>(params, side, seed);
+  params.integral_gradients = true;
+  const auto integral = rates_summing_to_zero<D>(params, side, seed);
+  EXPECT_GT(largest_change<D>(kernel, integral), 1e-2);
 }
 
 // Neighbours on a line do not span the plane: the moment has no inverse, and the run stops with

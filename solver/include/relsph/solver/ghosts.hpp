@@ -8,6 +8,7 @@
 // fill the halo of a neighbouring domain in a decomposed run.
 #include <cstddef>
 #include <sstream>
+#include <vector>
 
 #include "relsph/solver/errors.hpp"
 #include "relsph/solver/geometry.hpp"
@@ -78,6 +79,23 @@ class GhostBuilder {
     });
   }
 };
+
+/// Sets every ghost's entry of a per-particle rank-2 tensor T_ij (both indices spatial: the slope
+/// dS_i/dx_j, an inverse moment matrix) to its source's: a mirror across axis d reverses x_d and
+/// S_d, so T_ij changes sign when exactly one of i, j is d.
+template <int D, class Tensor>
+void copy_tensor_to_ghosts(const ParticleSet<D>& p, std::vector<Tensor>& t) {
+  for (std::size_t g = p.n_real; g < p.size(); ++g) {
+    Tensor m = t[p.source[g]];
+    for (int d = 0; d < D; ++d) {
+      if (p.mirror[g] & (1u << d)) {
+        m.row(d) *= -1.0;
+        m.col(d) *= -1.0;
+      }
+    }
+    t[g] = m;
+  }
+}
 
 /// A pair sees one image of each particle only while every kernel support (support times h)
 /// is below half of each periodic extent (one image per face). Refuses the state otherwise:

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "relsph/solver/errors.hpp"
+#include "relsph/solver/ghosts.hpp"
 #include "relsph/solver/kernels.hpp"
 #include "relsph/solver/particles.hpp"
 
@@ -93,16 +94,7 @@ void compute_integral_matrices(const ParticleSet<D>& p, const Nb& nb,
     });
     invert_integral_moment<D>(moment, p, a);  // throws the diagnosis
   }
-  for (std::size_t g = nr; g < p.size(); ++g) {
-    IntegralMatrix<D> c = matrices[p.source[g]];
-    for (int d = 0; d < D; ++d) {
-      if (p.mirror[g] & (1u << d)) {
-        c.row(d) *= -1.0;
-        c.col(d) *= -1.0;
-      }
-    }
-    matrices[g] = c;
-  }
+  copy_tensor_to_ghosts(p, matrices);
 }
 
 }  // namespace relsph::solver

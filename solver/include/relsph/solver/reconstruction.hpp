@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "relsph/solver/dissipation.hpp"
+#include "relsph/solver/ghosts.hpp"
 #include "relsph/solver/kernels.hpp"
 #include "relsph/solver/particles.hpp"
 
@@ -131,16 +132,7 @@ void compute_momentum_slopes(const ParticleSet<D>& p, const Nb& nb, bool switche
     const double det = sums.moment.determinant();
     slopes[a] = det != 0.0 ? (sums.grad_S * sums.moment.inverse()).eval() : SlopeMatrix<D>::Zero();
   }
-  for (std::size_t g = nr; g < p.size(); ++g) {
-    SlopeMatrix<D> s = slopes[p.source[g]];
-    for (int d = 0; d < D; ++d) {
-      if (p.mirror[g] & (1u << d)) {
-        s.row(d) *= -1.0;
-        s.col(d) *= -1.0;
-      }
-    }
-    slopes[g] = s;
-  }
+  copy_tensor_to_ghosts(p, slopes);
 }
 
 }  // namespace relsph::solver
