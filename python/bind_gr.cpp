@@ -1,6 +1,6 @@
 // relsph_exact: the general-relativistic references (G = c = 1, lengths and times in units of
-// the mass): Michel accretion, radial infall, Kerr geodesics and the gauge-wave sine
-// (multid_gr_tests.md §B1-B4).
+// the mass): Michel accretion, radial infall, Kerr geodesics, the flow through a periodic lapse
+// and the gauge-wave sine (multid_gr_tests.md §B1-B4).
 #include <pybind11/stl.h>
 
 #include <array>
@@ -11,6 +11,7 @@
 #include "relsph/exact/geodesic.hpp"
 #include "relsph/exact/kerr_schild.hpp"
 #include "relsph/exact/michel.hpp"
+#include "relsph/exact/periodic_lapse.hpp"
 #include "relsph/exact/radial_infall.hpp"
 
 namespace relsph_python {
@@ -123,6 +124,59 @@ void bind_general_relativity(py::module_& m) {
           },
           "t"_a,
           "the particle at coordinate time(s) t: position, velocity, Boyer-Lindquist r, E and L");
+
+  py::class_<ex::PeriodicLapseFlow>(
+      m, "PeriodicLapseFlow",
+      "Static (u0 = 0, h alpha = const) or stationary flow of a polytrope P = K n^gamma through "
+      "ds^2 = -alpha^2 dt^2 + B dx^2, alpha = 1 + alpha_amplitude sin 2 pi x/L, B = 1 + "
+      "b_amplitude cos 2 pi x/L, from n(0) = n0 and u^x(0) = u0 (multid_gr_tests.md B3)")
+      .def(py::init([](double gamma, double K, double n0, double u0, double alpha_amplitude,
+                       double b_amplitude, double period) {
+             ex::LapseMetric metric;
+             metric.alpha_amplitude = alpha_amplitude;
+             metric.b_amplitude = b_amplitude;
+             metric.period = period;
+             return ex::PeriodicLapseFlow(gamma, K, n0, u0, metric);
+           }),
+           "gamma"_a = 5.0 / 3.0, "K"_a = 1.0, "n0"_a = 1.0, "u0"_a = 0.0,
+           "alpha_amplitude"_a = 0.1, "b_amplitude"_a = 0.2, "period"_a = 1.0)
+      .def_property_readonly("mass_flux", &ex::PeriodicLapseFlow::mass_flux,
+                             "C1 = alpha sqrt(B) n u^x")
+      .def_property_readonly("bernoulli_constant", &ex::PeriodicLapseFlow::bernoulli_constant,
+                             "C2 = -h u_t")
+      .def_property_readonly(
+          "branch",
+          [](const ex::PeriodicLapseFlow& f) {
+            switch (f.branch()) {
+              case ex::LapseBranch::Hydrostatic:
+                return "hydrostatic";
+              case ex::LapseBranch::Subsonic:
+                return "subsonic";
+              case ex::LapseBranch::Supersonic:
+                return "supersonic";
+            }
+            return "unknown";
+          },
+          "hydrostatic, subsonic or supersonic (the branch of x = 0, kept everywhere)")
+      .def("bernoulli_residual", &ex::PeriodicLapseFlow::bernoulli_residual, "x"_a, "n"_a,
+           "F(n; x) / C2, the relative Bernoulli residual of density n at x")
+      .def(
+          "at",
+          [](const ex::PeriodicLapseFlow& f, const Array& x) {
+            Columns c(
+                {"n", "P", "h", "ux", "ut", "vx", "alpha", "B", "cs2", "v2", "N_star", "Sx", "eps"},
+                x);
+            for (std::size_t i = 0; i < c.size(); ++i) {
+              const ex::LapseFlowState q = f.at(x.data()[i]);
+              c.set_row(i, {q.n, q.P, q.h, q.ux, q.ut, q.vx(), q.alpha, q.B, q.cs2, q.v2(),
+                            q.N_star(), q.Sx(), q.canonical_energy()});
+            }
+            return c.dict();
+          },
+          "x"_a,
+          "the state at position(s) x: rest density n, P, h, u^x, u^t, dx/dt, alpha, B, c_s^2, "
+          "the squared speed relative to the static observer v2, and the SPH variables N*, S_x, "
+          "eps-hat");
 
   py::class_<ex::GaugeWaveSolution>(
       m, "GaugeWaveSine",

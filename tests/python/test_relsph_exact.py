@@ -436,6 +436,54 @@ def test_michel_critical_point_mass_flux_and_branch():
         rx.MichelAccretion(2.5)
 
 
+# multid_gr_tests.md B3, the flowing example (Gamma = 5/3, K = 1, n(0) = 1, u^x(0) = 0.3): x, n to
+# 13 decimals, u^x to 10.
+LAPSE_FLOW_TABLE = [
+    (0.0, 1.0000000000000, 0.3000000000),
+    (0.25, 0.7871341502869, 0.3795512601),
+    (0.5, 1.0000000000000, 0.3674234614),
+    (0.75, 1.2717415750602, 0.2871246634),
+]
+
+
+def test_periodic_lapse_flow_reproduces_the_document_table():
+    f = rx.PeriodicLapseFlow(u0=0.3)
+    assert f.branch == "subsonic"
+    assert f.mass_flux == pytest.approx(0.32863353, abs=5e-9)
+    assert f.bernoulli_constant == pytest.approx(3.68415526, abs=5e-9)
+    x = np.array([row[0] for row in LAPSE_FLOW_TABLE])
+    s = f.at(x)
+    np.testing.assert_allclose(s["n"], [row[1] for row in LAPSE_FLOW_TABLE], rtol=0, atol=5e-14)
+    np.testing.assert_allclose(s["ux"], [row[2] for row in LAPSE_FLOW_TABLE], rtol=0, atol=5e-11)
+    # Both constants of the motion along the whole period, from the state's own fields.
+    xs = np.linspace(0.0, 1.0, 37)
+    q = f.at(xs)
+    np.testing.assert_allclose(q["alpha"] * np.sqrt(q["B"]) * q["n"] * q["ux"], f.mass_flux, rtol=1e-13)
+    np.testing.assert_allclose(q["h"] * q["alpha"] ** 2 * q["ut"], f.bernoulli_constant, rtol=1e-13)
+    assert all(q["v2"] < q["cs2"])
+    assert max(abs(f.bernoulli_residual(float(xi), float(ni))) for xi, ni in zip(xs, q["n"])) < 1e-13
+    # The SPH variables (notation of the document): S_x = h B u^x, N* = alpha sqrt(B) u^t n.
+    np.testing.assert_allclose(q["Sx"], q["h"] * q["B"] * q["ux"], rtol=1e-15)
+    np.testing.assert_allclose(q["N_star"], q["alpha"] * np.sqrt(q["B"]) * q["ut"] * q["n"], rtol=1e-14)
+
+
+def test_periodic_lapse_hydrostatic_state_is_tolman():
+    f = rx.PeriodicLapseFlow()
+    assert f.branch == "hydrostatic"
+    x = np.linspace(0.0, 1.0, 21)
+    s = f.at(x)
+    alpha = 1.0 + 0.1 * np.sin(2.0 * np.pi * x)
+    gamma = 5.0 / 3.0
+    h0 = 1.0 + gamma / (gamma - 1.0)  # n0 = K = 1
+    n = (((h0 * 1.0 / alpha) - 1.0) * (gamma - 1.0) / gamma) ** (1.0 / (gamma - 1.0))
+    np.testing.assert_allclose(s["n"], n, rtol=1e-13)
+    np.testing.assert_allclose(s["h"] * s["alpha"], h0, rtol=1e-14)
+    np.testing.assert_allclose(s["ux"], 0.0, atol=1e-300)
+    np.testing.assert_allclose(s["eps"], s["alpha"] * (1.0 + s["P"] / ((gamma - 1.0) * s["n"])), rtol=1e-14)
+    with pytest.raises(ValueError):
+        rx.PeriodicLapseFlow(alpha_amplitude=1.5)
+
+
 def _radial_infall_closed_form(r0, r):
     """The cycloid closed forms (M = 1; tests/unit/exact/test_radial_infall.cpp, with e = 2 eta):
     r = r0 cos^2 eta, proper and Schwarzschild time from rest at r0,
