@@ -204,7 +204,7 @@ TEST(BlockSteps, ACycleWhoseLastKickFailsIsRedone) {
   for (int k = 0; k < 5; ++k) redone.step(1.0);
   ASSERT_FALSE(redone.synchronised());
   const long events = redone.steps();
-  redone.fail_next_last_kick_for_testing();
+  redone.fail_next_step_for_testing();
   EXPECT_EQ(redone.step(1.0), 0.0);
   EXPECT_TRUE(redone.synchronised());
   EXPECT_LT(redone.steps(), events);  // back at the cycle's start

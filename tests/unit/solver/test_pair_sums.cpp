@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <random>
 
 #include "relsph/solver/forces.hpp"
@@ -99,15 +101,16 @@ std::vector<SlopeMatrix<D>> brute_force_slopes(const ParticleSet<D>& images) {
 // C_a of the integral-approach gradients of every image by its own brute-force sum over all
 // images (integral_gradients.hpp), which checks the ghosts' copies with mirror reversals too.
 template <class Kernel, int D>
-std::vector<IntegralMatrix<D>> brute_force_integral_matrices(const ParticleSet<D>& images) {
-  std::vector<IntegralMatrix<D>> out(images.size());
+void brute_force_integral_matrices(const ParticleSet<D>& images, ForceFactors<D>& factors) {
+  factors.integral.resize(images.size());
+  factors.integral_usable.resize(images.size());
   for (std::size_t a = 0; a < images.size(); ++a) {
     IntegralMatrix<D> moment = IntegralMatrix<D>::Zero();
     for (std::size_t b = 0; b < images.size(); ++b)
       integral_moment_pair<Kernel, D>(images, a, 1.0 / images.h[a], b, moment);
-    out[a] = moment.inverse();
+    factors.integral_usable[a] = integral_moment_usable<D>(moment) ? 1 : 0;
+    factors.integral[a] = moment.inverse();
   }
-  return out;
 }
 
 template <int D>
@@ -138,7 +141,7 @@ void compare_with_brute_force(const Domain& dom, int side, unsigned seed,
   factors.integral_gradients = integral;
   compute_force_factors<Phys>(images, factors, 1);
   if (reconstruction != SlopeLimiter::None) factors.slopes = brute_force_slopes<Kernel, D>(images);
-  if (integral) factors.integral = brute_force_integral_matrices<Kernel, D>(images);
+  if (integral) brute_force_integral_matrices<Kernel, D>(images, factors);
   DissipationParams diss = params.dissipation;
 
   std::size_t checked_pairs = 0;
@@ -342,9 +345,9 @@ void integral_gradients_conserve_and_act(int side, unsigned seed) {
   EXPECT_GT(largest_change<D>(kernel, integral), 1e-2);
 }
 
-// Neighbours on a line do not span the plane: the moment has no inverse, and the run stops with
-// a diagnosis naming the particle instead of dividing by zero.
-TEST(PairSums, IntegralGradientsRefuseNeighboursOnALine) {
+// Neighbours on a line do not span the plane, and nearly on a line they make the inverse moment,
+// and the pressure force, huge: such a moment is not used (integral_moment_usable).
+TEST(PairSums, IntegralMomentsNearALineAreNotUsed) {
   ParticleSet<2> p;
   p.resize(5, false, true);
   for (std::size_t i = 0; i < 5; ++i) {
@@ -352,26 +355,125 @@ TEST(PairSums, IntegralGradientsRefuseNeighboursOnALine) {
     p.nu[i] = 1.0;
     p.N[i] = 1.0;
     p.h[i] = 0.1;
-    p.id[i] = static_cast<std::int64_t>(i + 7);
   }
-  IntegralMatrix<2> moment = IntegralMatrix<2>::Zero();
-  for (std::size_t b = 0; b < 5; ++b)
-    integral_moment_pair<CubicSpline<2>, 2>(p, 2, 10.0, b, moment);
-  EXPECT_GT(moment.trace(), 0.0);
-  try {
-    invert_integral_moment<2>(moment, p, 2);
-    ADD_FAILURE() << "a moment of neighbours on a line was inverted";
-  } catch (const NumericalError& e) {
-    EXPECT_NE(std::string(e.what()).find("particle 9"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("do not span 2 dimensions"), std::string::npos)
-        << e.what();
+  const auto moment_at_2 = [&] {
+    IntegralMatrix<2> m = IntegralMatrix<2>::Zero();
+    for (std::size_t b = 0; b < 5; ++b) integral_moment_pair<CubicSpline<2>, 2>(p, 2, 10.0, b, m);
+    return m;
+  };
+  EXPECT_GT(moment_at_2().trace(), 0.0);
+  EXPECT_FALSE(integral_moment_usable<2>(moment_at_2()));
+  p.x[3][1] = 0.5 + 1e-4;  // 1e-3 h off the line
+  EXPECT_FALSE(integral_moment_usable<2>(moment_at_2()));
+  p.x[3][1] = 0.55;  // half a smoothing length off: a usable moment
+  EXPECT_TRUE(integral_moment_usable<2>(moment_at_2()));
+  IntegralMatrix<2> nan = moment_at_2();
+  nan(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(integral_moment_usable<2>(nan));
+}
+
+// A zigzag row in a periodic plane (offsets of 1e-6 across it): every particle's neighbours lie
+// nearly on a line, so each takes the kernel gradient in both of its pairs' terms. The rates sum
+// to zero and stay within a factor 3 of the kernel gradient's: they differ by the grad-h factor,
+// which the integral gradients leave out (largest |dS/dt| 0.74 against 1.49 measured). With the
+// inverse moments used, the same row at uniform P gave |dS/dt| = 7.7e4 against 3e-4.
+TEST(PairSums, IntegralGradientsFallBackToTheKernelOnAZigzagRow) {
+  const auto zigzag = [] {
+    const std::size_t n = 40;
+    ParticleSet<2> row;
+    row.resize(n, false, true);
+    for (std::size_t i = 0; i < n; ++i) {
+      row.x[i] = Vec<2>((static_cast<double>(i) + 0.5) / n, 0.5 + (i % 2 ? 1e-6 : -1e-6));
+      row.v[i] = Vec<2>(0.2 * std::sin(0.3 * static_cast<double>(i)), 0.0);
+      row.gamma[i] = 1.0 / std::sqrt(1.0 - row.v[i].squaredNorm());
+      row.nu[i] = 1.0 / n;
+      row.N[i] = 1.0;
+      row.h[i] = 1.0 / n;
+      row.P[i] = 1.0 + 0.5 * std::cos(0.7 * static_cast<double>(i));
+      row.id[i] = static_cast<std::int64_t>(i);
+      row.K[i] = 0.0;
+    }
+    return row;
+  };
+  const auto rates = [&](bool integral, long* fallbacks) {
+    SolverParams params;
+    params.eta = 1.2;
+    params.domain = periodic_box(2);
+    params.integral_gradients = integral;
+    Simulation<Switched<2>> sim(IdealGasEos{5.0 / 3.0}, params, zigzag());
+    const Derivatives<2> d = sim.evaluate_rates();
+    if (fallbacks) *fallbacks = sim.counters().integral_fallbacks;
+    Vec<2> sum = Vec<2>::Zero();
+    Vec<2> abs = Vec<2>::Zero();
+    double largest = 0.0;
+    for (std::size_t i = 0; i < sim.particles().n_real; ++i) {
+      sum += sim.particles().nu[i] * d.dS[i];
+      abs += (sim.particles().nu[i] * d.dS[i]).cwiseAbs();
+      largest = std::max(largest, d.dS[i].norm());
+    }
+    EXPECT_LT(std::abs(sum[0]), 1e-13 * abs[0]);
+    return largest;
+  };
+  long fallbacks = 0;
+  const double kernel = rates(false, nullptr);
+  const double integral = rates(true, &fallbacks);
+  EXPECT_GE(fallbacks, 40);
+  EXPECT_GT(kernel, 0.0);
+  EXPECT_LT(integral, 3.0 * kernel) << integral << " " << kernel;
+  EXPECT_GT(integral, kernel / 3.0) << integral << " " << kernel;
+}
+
+// The integral gradients' pressure force is -grad P / N to second order in the spacing (a
+// periodic lattice at rest, uniform N, P = 1 + 0.1 sin 2 pi x): its mean error relative to the
+// mean |grad P / N| falls by 4 per halving of the spacing. A sign error, or the kernel's
+// normalisation in G but not in C, fails it (neither breaks the pair antisymmetry).
+template <int D>
+double integral_pressure_force_error(int side) {
+  const std::size_t n = static_cast<std::size_t>(std::pow(side, D));
+  ParticleSet<D> p;
+  p.resize(n, false, true);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t rest = i;
+    for (int d = 0; d < D; ++d) {
+      p.x[i][d] = (static_cast<double>(rest % static_cast<std::size_t>(side)) + 0.5) / side;
+      rest /= static_cast<std::size_t>(side);
+    }
+    p.v[i] = Vec<D>::Zero();
+    p.gamma[i] = 1.0;
+    p.nu[i] = 1.0 / static_cast<double>(n);
+    p.N[i] = 1.0;
+    p.h[i] = 1.0 / side;
+    p.P[i] = 1.0 + 0.1 * std::sin(2.0 * std::numbers::pi * p.x[i][0]);
+    p.id[i] = static_cast<std::int64_t>(i);
+    p.K[i] = 0.0;
   }
-  p.x[3][1] = 0.55;  // one neighbour off the line: the moment has an inverse
-  moment.setZero();
-  for (std::size_t b = 0; b < 5; ++b)
-    integral_moment_pair<CubicSpline<2>, 2>(p, 2, 10.0, b, moment);
-  const IntegralMatrix<2> c = invert_integral_moment<2>(moment, p, 2);
-  EXPECT_LT((c * moment - IntegralMatrix<2>::Identity()).norm(), 1e-12);
+  SolverParams params;
+  params.eta = D == 1 ? 1.0 : 1.3032016953283547;
+  params.domain = periodic_box(D);
+  params.integral_gradients = true;
+  Simulation<Switched<D>> sim(IdealGasEos{5.0 / 3.0}, params, std::move(p));
+  const Derivatives<D> d = sim.evaluate_rates();
+  const ParticleSet<D>& q = sim.particles();
+  double error = 0.0;
+  double scale = 0.0;
+  for (std::size_t i = 0; i < q.n_real; ++i) {
+    const double exact =
+        -0.2 * std::numbers::pi * std::cos(2.0 * std::numbers::pi * q.x[i][0]) / q.N[i];
+    error += std::abs(d.dS[i][0] - exact);
+    scale += std::abs(exact);
+  }
+  return error / scale;
+}
+
+TEST(PairSums, IntegralGradientsGiveThePressureForceToSecondOrder) {
+  const double coarse_1d = integral_pressure_force_error<1>(100);
+  const double fine_1d = integral_pressure_force_error<1>(200);
+  EXPECT_LT(fine_1d, 1e-3);
+  EXPECT_GT(coarse_1d / fine_1d, 3.5) << coarse_1d << " " << fine_1d;
+  const double coarse_2d = integral_pressure_force_error<2>(32);
+  const double fine_2d = integral_pressure_force_error<2>(64);
+  EXPECT_LT(fine_2d, 5e-3);
+  EXPECT_GT(coarse_2d / fine_2d, 3.5) << coarse_2d << " " << fine_2d;
 }
 
 TEST(PairSums, IntegralGradientsConserveAndAct) {

@@ -120,6 +120,45 @@ TEST(Simulation, GasAtRestBetweenWallsStaysAtRest) {
   }
 }
 
+// A Runge–Kutta step that leaves the admissible set is redone at half the size from the same
+// state, with the switch as the first attempt's update left it: K is the half step's taken
+// directly, to the last bit, and the state too but for the density iteration's tolerance (the
+// retry's iteration starts from the h of the failed attempt: h within 3.5e-10, S within 2e-11
+// measured). Updating the switch again on the retry, as before, decayed K once more over the
+// previous step and saw no change of div v, so no compression at the shock: K then differed by
+// 5.7e-3, S by 1.3e-3.
+TEST(Simulation, ARedoneRungeKuttaStepEqualsTheHalfStepTakenDirectly) {
+  const auto make = [] {
+    ParticleSet<1> p = lattice_1d(200, 0.0, 1.0, 1.0, 1.0, 1.0);
+    for (std::size_t i = 0; i < 100; ++i) p.P[i] = 100.0;
+    Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0},
+                               params_1d(BoundaryKind::Wall, BoundaryKind::Wall), std::move(p));
+    for (int k = 0; k < 30; ++k) sim.step(1.0);
+    return sim;
+  };
+  Simulation<Switched1D> plain = make();
+  Simulation<Switched1D> redone = make();
+  Simulation<Switched1D> direct = make();
+  const double dt = plain.step(1.0);
+  ASSERT_EQ(plain.counters().rejected, direct.counters().rejected);
+  redone.fail_next_step_for_testing();
+  EXPECT_EQ(redone.step(1.0), 0.5 * dt);
+  EXPECT_EQ(redone.counters().rejected, direct.counters().rejected + 1);
+  EXPECT_EQ(direct.step(0.5 * dt), 0.5 * dt);
+  const ParticleSet<1>& a = redone.particles();
+  const ParticleSet<1>& b = direct.particles();
+  double largest_K = 0.0;
+  for (std::size_t i = 0; i < a.n_real; ++i) {
+    EXPECT_EQ(a.K[i], b.K[i]) << "particle " << i;
+    EXPECT_NEAR(a.h[i], b.h[i], 1e-8 * b.h[i]) << "particle " << i;
+    EXPECT_NEAR(a.x[i][0], b.x[i][0], 1e-13) << "particle " << i;
+    EXPECT_NEAR(a.S[i][0], b.S[i][0], 1e-9) << "particle " << i;
+    EXPECT_NEAR(a.eps[i], b.eps[i], 1e-12 * b.eps[i]) << "particle " << i;
+    largest_K = std::max(largest_K, a.K[i]);
+  }
+  EXPECT_GT(largest_K, 0.3);  // the shock's switch is on (0.45): the comparison covers it
+}
+
 // Omega_a = 1 - (dh/dN) sum nu dW/dh: compare sum nu dW/dh with a finite difference of N(h).
 TEST(Simulation, GradHFactorMatchesFiniteDifferenceOfTheDensitySum) {
   std::mt19937_64 rng(3);

@@ -113,8 +113,8 @@ double Simulation<PhysicsT>::block_leapfrog_step(double dt_limit) {
     p_.eps[i] = e + half * deriv_next_.deps[i];
     if (below_cold_limit(p_.S[i], p_.eps[i])) ++outside;
   }
-  if (fail_next_last_kick_) {
-    fail_next_last_kick_ = false;
+  if (fail_next_step_) {
+    fail_next_step_ = false;
     outside = 1;
   }
   if (outside > 0) {

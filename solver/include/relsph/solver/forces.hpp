@@ -113,7 +113,8 @@ void compute_derivatives(const ParticleSet<Physics::D>& p, const Nb& nb,
   out.resize(nr);
   compute_force_factors<Physics>(p, factors, threads, due);
   if (factors.integral_gradients) {
-    compute_integral_matrices<typename Physics::Kernel, D>(p, nb, factors.integral, threads, due);
+    factors.integral_fallbacks += compute_integral_matrices<typename Physics::Kernel, D>(
+        p, nb, factors.integral, factors.integral_usable, threads, due);
   }
   if constexpr (Physics::Dissipation::enabled) {
     if (diss.reconstruction != SlopeLimiter::None)

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -62,9 +63,12 @@ struct ForceFactors {
   std::vector<double> lambda_plus;
   std::vector<double> lambda_minus;
   /// physics.gradient = "integral": the pressure terms take the matrix-corrected gradients of
-  /// integral_gradients.hpp, with C at every particle, and P/(N^2) without Omega.
+  /// integral_gradients.hpp, with C at every particle (where `integral_usable`, else the kernel
+  /// gradient), and P/(N^2) without Omega.
   bool integral_gradients = false;
   std::vector<IntegralMatrix<D>> integral;
+  std::vector<std::uint8_t> integral_usable;
+  long integral_fallbacks = 0;  ///< particle-stages that fell back to the kernel gradient
 };
 
 /// What the force loop holds of particle a while it visits a's neighbours.
@@ -78,7 +82,7 @@ struct ForceSelf {
   double pressure_term;
   double inv_gamma2;
   double w;                                     ///< enthalpy per baryon
-  const IntegralMatrix<D>* integral = nullptr;  ///< C_a (integral gradients only)
+  const IntegralMatrix<D>* integral = nullptr;  ///< C_a (integral gradients, where usable)
 };
 
 /// Particle a's part of the pair terms, from the stage's factors.
@@ -93,7 +97,7 @@ inline ForceSelf<D> make_force_self(const ParticleSet<D>& p, const ForceFactors<
           f.pressure_term[a],
           1.0 / (p.gamma[a] * p.gamma[a]),
           1.0 + p.y[a],
-          f.integral_gradients ? &f.integral[a] : nullptr};
+          f.integral_gradients && f.integral_usable[a] ? &f.integral[a] : nullptr};
 }
 
 /// The sums of the force loop for particle a.
@@ -136,11 +140,12 @@ inline void force_pair(const ParticleSet<Physics::D>& p, const ForceFactors<Phys
   const double va_par = a.v.dot(e);
   const double vb_par = vb.dot(e);
   const double nu_b = p.nu[b];
-  if (a.integral != nullptr) {
+  if (f.integral_gradients) {
     // grad_a W_ab(h_a) -> C_a (r_b - r_a) W_ab(h_a), grad_a W_ab(h_b) -> C_b (r_b - r_a) W_ab(h_b)
-    // (integral_gradients.hpp; the normalisations as in C).
-    const V ga = -(*a.integral * r) * Kernel::shape(qa);
-    const V gb = -(f.integral[b] * r) * Kernel::shape(qb);
+    // (integral_gradients.hpp; the normalisations as in C), each particle's own choice kept in
+    // both of its pairs' terms, so the pair stays antisymmetric.
+    const V ga = a.integral ? V(-(*a.integral * r) * Kernel::shape(qa)) : V(dwa * e);
+    const V gb = f.integral_usable[b] ? V(-(f.integral[b] * r) * Kernel::shape(qb)) : V(dwb * e);
     sum.dS -= nu_b * (pa * ga + pb * gb);
     sum.deps -= nu_b * (pa * ga.dot(vb) + pb * gb.dot(a.v));
   } else {

@@ -31,7 +31,10 @@ double Simulation<PhysicsT>::runge_kutta_step(double dt_limit) {
     for (int k = 0; k < rk_.stages && admissible; ++k) {
       // Curved metric: the previous stage's result is checked where it landed, with this
       // stage's metric, before the recovery (prepare_stage returns false if it left the set).
-      if (!prepare_stage(k == 0, t_ + stage_fraction * dt, curved && k > 0)) {
+      // The switch is updated once per step, at the first attempt's first stage: a redone step
+      // starts from the same state with the same K (a second update would decay K again over
+      // the previous step, and see no change of div v, so no compression, at the shock).
+      if (!prepare_stage(k == 0 && attempt == 0, t_ + stage_fraction * dt, curved && k > 0)) {
         admissible = false;
         break;
       }
@@ -70,6 +73,10 @@ double Simulation<PhysicsT>::runge_kutta_step(double dt_limit) {
         }
       }
       if (outside > 0) admissible = false;
+    }
+    if (fail_next_step_) {
+      fail_next_step_ = false;
+      admissible = false;
     }
     if (admissible) break;
     ++counters_.rejected;

@@ -78,6 +78,9 @@ struct RunCounters {
   long admissibility_limited = 0;  ///< steps whose size the admissibility limit set
   long rejected = 0;        ///< steps redone with half the size (a stage left the admissible set)
   long particle_steps = 0;  ///< block time steps: the particle steps completed (else 0)
+  /// physics.gradient = "integral": particle-stages whose neighbours were too close to a line
+  /// (a plane) for the matrix, which took the kernel gradient (integral_gradients.hpp)
+  long integral_fallbacks = 0;
 };
 
 template <int D>
@@ -138,13 +141,18 @@ class Simulation {
   const ParticleSet<D>& particles() const { return p_; }
   double time() const { return t_; }
   long steps() const { return steps_; }
-  const RunCounters& counters() const { return counters_; }
+  RunCounters counters() const {
+    RunCounters c = counters_;
+    c.integral_fallbacks = factors_.integral_fallbacks;
+    return c;
+  }
   double last_dt() const { return dt_prev_; }
   /// Every particle at time(): always, except between the events of a block-step cycle.
   bool synchronised() const { return !in_cycle_; }
-  /// Block time steps: the next event's last kick counts as leaving the admissible set (the
-  /// redone cycle's test; no physical set-up tried reaches it).
-  void fail_next_last_kick_for_testing() { fail_next_last_kick_ = true; }
+  /// The next step counts as leaving the admissible set, so that it is redone (Runge–Kutta: at
+  /// half the size; block time steps: the next event's last kick, and the cycle from its start).
+  /// For the tests of the retry paths: no physical set-up tried reaches the block steps' one.
+  void fail_next_step_for_testing() { fail_next_step_ = true; }
 
   Totals<D> totals() const {
     Totals<D> t;
@@ -342,7 +350,7 @@ class Simulation {
   long particle_steps_cycle_ = 0;
   double cycle_floor_ = 0.0;  ///< the cycle's shortest step: no particle needs a shorter one
   int cycle_retries_ = 0;
-  bool fail_next_last_kick_ = false;
+  bool fail_next_step_ = false;
   std::vector<double> radius_;
   std::vector<typename Neighbours<D>::Candidates> ranges_;
   ParticleOrder<D> order_;
