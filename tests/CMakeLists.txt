@@ -30,6 +30,7 @@ add_executable(relsph_solver_tests
   unit/solver/test_metric.cpp
   unit/solver/test_neighbours.cpp
   unit/solver/test_pair_sums.cpp
+  unit/solver/test_integral_gradients.cpp
   unit/solver/test_reconstruction.cpp
   unit/solver/test_recovery.cpp
   unit/solver/test_run.cpp
