@@ -9,6 +9,7 @@ add_library(relsph_solver
   src/instances_gr.cpp
   src/metric_profiles.cpp
   src/placement_multi_d.cpp
+  src/radial_inflow.cpp
   src/output.cpp
   src/scene.cpp
   src/scene_dissipation.cpp

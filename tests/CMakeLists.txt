@@ -30,6 +30,7 @@ add_executable(relsph_solver_tests
   unit/solver/test_metric.cpp
   unit/solver/test_neighbours.cpp
   unit/solver/test_pair_sums.cpp
+  unit/solver/test_radial_zones.cpp
   unit/solver/test_integral_gradients.cpp
   unit/solver/test_reconstruction.cpp
   unit/solver/test_recovery.cpp
@@ -62,10 +63,13 @@ add_test(NAME compile_fail.complete_metric_control COMMAND ${relsph_compile_fail
 set_tests_properties(compile_fail.complete_metric_control PROPERTIES LABELS unit)
 
 # Harness tests: norms and orders on synthetic data, gates that must fail.
-add_executable(relsph_verification_tests unit/verification/test_norms.cpp
+add_executable(relsph_verification_tests unit/verification/test_michel_setup.cpp
+                                         unit/verification/test_norms.cpp
                                          unit/verification/test_verify_spec.cpp)
 target_link_libraries(relsph_verification_tests PRIVATE relsph::verification GTest::gtest_main
                                                        relsph_warnings)
+target_compile_definitions(relsph_verification_tests PRIVATE
+  RELSPH_SCENE_DIR="${PROJECT_SOURCE_DIR}/verification/scenes")
 gtest_discover_tests(relsph_verification_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 # relsph score and sharded verification: files and shards made by the tests, a few runs of at
 # most 400 particles (seconds), and the command's exit status on bad input.

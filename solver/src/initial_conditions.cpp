@@ -11,6 +11,7 @@
 
 #include "relsph/solver/errors.hpp"
 #include "relsph/solver/kernels.hpp"
+#include "relsph/solver/radial_inflow.hpp"
 
 namespace relsph::solver {
 
@@ -110,7 +111,8 @@ InitialProfile make_flat_profile(const Scene& scene, long count);
 }  // namespace
 
 InitialProfile make_profile(const Scene& scene, long count) {
-  if (scene.metric.flat()) return make_flat_profile(scene, count);
+  // Set-ups given at points of the box (placement_multi_d.cpp) have no planar profile.
+  if (scene.metric.flat() || scene.initial.type == "michel") return make_flat_profile(scene, count);
   return make_metric_profile(scene, make_flat_profile(scene, count));
 }
 
@@ -259,7 +261,7 @@ InitialProfile make_flat_profile(const Scene& scene, long count) {
     p.pressure = [=](double x) { return k_adiabat * std::pow(local(x).n, g); };
     p.velocity = [=](double x) { return local(x).v; };
     p.lorentz = [=](double x) { return lorentz_from_velocity(local(x).v); };
-  } else if (in.type == "vortex" || in.type == "noh") {
+  } else if (in.type == "vortex" || in.type == "noh" || in.type == "michel") {
     // Not planar: placement_multi_d.cpp evaluates these set-ups at points.
   } else if (in.type == "stationary") {
     // Only in a curved metric: metric_profiles.cpp.
@@ -352,6 +354,21 @@ ParticleSet<1> place_particles_1d(const Scene& scene, const InitialProfile& prof
 
 double estimated_particles(const Scene& scene, long count) {
   if (scene.dimension == 1) return static_cast<double>(count);
+  if (scene.initial.type == "michel") {
+    // Spherical shells (placement_multi_d.cpp): the baryons between r_min and r_max over
+    // nu = N*(r_c) (r_c/count)^3.
+    const PointProfile<3> state = michel_point_profile<3>(scene);
+    const auto density = [&](double r) { return state(Vec<3>(r, 0.0, 0.0)).N; };
+    const double a = scene.initial.sonic_radius / static_cast<double>(count);
+    const double nu = density(scene.initial.sonic_radius) * a * a * a;
+    const auto shell = [&](double r) { return 4.0 * std::numbers::pi * r * r * density(r); };
+    const double lo = scene.initial.r_min;
+    const double hi = scene.initial.r_max;
+    double baryons = 0.0;
+    for (int k = 0; k < 16; ++k)
+      baryons += gauss_legendre(shell, lo + (hi - lo) * k / 16.0, lo + (hi - lo) * (k + 1) / 16.0);
+    return baryons / nu;
+  }
   const Domain dom = domain_at_resolution(scene, count);
   // Lattice rows per unit length: count along x, times the lattice's rows across (hexagonal and
   // close-packed rows lie closer than a); equal-nu Riemann lattices: the denser state counts.

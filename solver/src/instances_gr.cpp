@@ -1,4 +1,5 @@
-// Configurations on a fixed curved background (metric.hpp): 1-D planar metrics and Kerr–Schild.
+// Configurations on a fixed curved background (metric.hpp): 1-D planar metrics and Kerr–Schild
+// (test particles in 1-D and 2-D, SPH in 3-D).
 #include "relsph/solver/instances.hpp"
 #include "relsph/solver/run_impl.hpp"
 
@@ -13,6 +14,9 @@ std::vector<Configuration> configurations_gr() {
       // Test particles (no SPH sums) through the horizon and on orbits in the equatorial plane.
       configuration<1, CubicSpline, IdealGasEos, NoDissipation, true, KerrSchild>(),
       configuration<2, CubicSpline, IdealGasEos, NoDissipation, true, KerrSchild>(),
+      // SPH about a Schwarzschild hole in 3-D (Michel accretion).
+      configuration<3, CubicSpline, IdealGasEos, SwitchedDissipation, true, KerrSchild>(),
+      configuration<3, CubicSpline, IdealGasEos, NoDissipation, true, KerrSchild>(),
   };
 }
 

@@ -99,8 +99,25 @@ Scene build_scene(toml::table root, const std::string& origin,
   s.frozen_supports = r.number("domain.frozen_supports", 2.0);
   require(s.frozen_supports > 0.0, r, "domain.frozen_supports", "must be > 0");
 
+  // The spherical zones of a radial flow (geometry.hpp, RadialZones).
+  RadialZones& zones = s.domain.zones;
+  zones.inner = r.number("domain.inner_radius", 0.0);
+  zones.outer = r.number("domain.outer_radius", zones.outer);
+  zones.absorb = r.number("domain.absorb_radius", 0.0);
+  require(zones.inner >= 0.0 && std::isfinite(zones.inner), r, "domain.inner_radius",
+          "must be finite and >= 0");
+  require(zones.outer > zones.inner, r, "domain.outer_radius", "must exceed domain.inner_radius");
+  require(zones.absorb >= 0.0 && zones.absorb <= zones.inner, r, "domain.absorb_radius",
+          "must lie in [0, domain.inner_radius] (particles are removed inside the inner driven "
+          "layer)");
+
   read_initial(s, r);
   read_metric(s, r);
+  for (const char* k : {"domain.inner_radius", "domain.outer_radius", "domain.absorb_radius"}) {
+    require(!r.find(k) || s.initial.type == "michel", r, k,
+            "drives the particles beyond it with a stationary radial state: needs initial.type = "
+            "'michel'");
+  }
   s.line = profile_line(s, r);
   InitialState& in = s.initial;
   if (in.type == "riemann" && !in.waves.empty()) {

@@ -46,6 +46,7 @@ void check_initial_keys(const Reader& r, const std::string& type) {
       {"vortex", {"rho_ref", "K", "strength", "boost", "centre"}},
       {"noh", {"N", "P", "v", "geometry"}},
       {"stationary", {"rho_ref", "K", "ux"}},
+      {"michel", {"K", "sonic_radius", "r_min", "r_max"}},
       {"test_particle", {"type", "particles", "position", "velocity"}}};
   const auto contains = [](const std::vector<std::string>& names, const std::string& k) {
     return std::ranges::find(names, k) != names.end();
@@ -130,9 +131,12 @@ void read_initial(Scene& s, const Reader& r) {
   InitialState& in = s.initial;
   in.type = r.choice("initial.type", "",
                      {"riemann", "sine", "square", "wall_inflow", "simple_wave", "pulse", "vortex",
-                      "noh", "stationary", "test_particle"});
+                      "noh", "stationary", "michel", "test_particle"});
   require(s.dimension > 1 || (in.type != "vortex" && in.type != "noh"), r, "initial.type",
           "is a 2-D/3-D set-up (physics.dimension = 1)");
+  require(s.dimension == 3 || in.type != "michel", r, "initial.type",
+          "'michel' is a 3-D set-up (spherical inflow; physics.dimension = " +
+              std::to_string(s.dimension) + ")");
   check_initial_keys(r, in.type);
   in.particles = r.integer("initial.particles", 0);
   // Test particles: the resolution divides time.dt (one particle, no SPH sums).
@@ -144,7 +148,11 @@ void read_initial(Scene& s, const Reader& r) {
   } else {
     require(in.particles >= 2, r, "initial.particles", "must be >= 2");
   }
-  in.placement = r.choice("initial.placement", "equal_nu", {"equal_nu", "uniform", "graded"});
+  in.placement = r.choice("initial.placement", in.type == "michel" ? "shells" : "equal_nu",
+                          {"equal_nu", "uniform", "graded", "shells"});
+  require((in.placement == "shells") == (in.type == "michel"), r, "initial.placement",
+          in.type == "michel" ? "a Michel inflow is placed on spherical shells ('shells')"
+                              : "'shells' places the spherical shells of a Michel inflow only");
   if (s.dimension > 1) {
     in.lattice = r.choice("initial.lattice", "cubic", {"cubic", "hexagonal", "close_packed"});
     require(in.lattice != "hexagonal" || s.dimension == 2, r, "initial.lattice",
@@ -180,6 +188,8 @@ void read_initial(Scene& s, const Reader& r) {
   require(in.jitter >= 0.0 && in.jitter < 0.5, r, "initial.jitter",
           "must lie in [0, 0.5) (a fraction of the local particle spacing)");
   in.seed = r.integer("initial.seed", 1);
+  require(in.jitter == 0.0 || in.placement != "shells", r, "initial.jitter",
+          "does not apply to spherical shells (each shell is turned at random instead)");
   if (in.type == "riemann") {
     // With initial.waves the interface lies on the periodic profile line [0, period) and x0 is
     // read once that line is known (below).
@@ -238,6 +248,25 @@ void read_initial(Scene& s, const Reader& r) {
     require(in.rho_ref > 0.0, r, "initial.rho_ref", "must be > 0");
     require(in.K > 0.0, r, "initial.K", "must be > 0");
     require(std::isfinite(in.ux), r, "initial.ux", "must be finite");
+  } else if (in.type == "michel") {
+    // Michel accretion (radial_inflow.hpp): the metric (kerr_schild, spin 0) is checked with
+    // [metric] (scene_metric.cpp).
+    in.K = r.required_number("initial.K");
+    in.sonic_radius = r.required_number("initial.sonic_radius");
+    in.r_min = r.required_number("initial.r_min");
+    in.r_max = r.required_number("initial.r_max");
+    require(in.K > 0.0 && std::isfinite(in.K), r, "initial.K", "must be finite and > 0");
+    require(in.sonic_radius > 0.0 && std::isfinite(in.sonic_radius), r, "initial.sonic_radius",
+            "must be finite and > 0");
+    require(in.r_min > 0.0, r, "initial.r_min", "must be > 0");
+    require(in.r_max > in.r_min && std::isfinite(in.r_max), r, "initial.r_max",
+            "must be finite and exceed initial.r_min");
+    require(s.eos == "ideal", r, "physics.eos", "the Michel inflow is set up for the ideal gas");
+    for (int d = 0; d < 3; ++d) {
+      const Axis& ax = s.domain.axis[static_cast<std::size_t>(d)];
+      require(ax.min <= -in.r_max && ax.max >= in.r_max, r, "initial.r_max",
+              "the shells out to r_max must fit in the box");
+    }
   } else if (in.type == "pulse") {
     in.rho_ref = r.required_number("initial.rho_ref");
     in.K = r.required_number("initial.K");

@@ -80,6 +80,15 @@ void read_metric(Scene& s, const Reader& r) {
             "the static lapse has period 1: the x extent must be periodic and a whole number of "
             "periods");
   }
+  require(in.type != "michel" || (m.type == "kerr_schild" && m.spin == 0.0), r,
+          in.type == "michel" && m.type == "kerr_schild" ? "metric.spin" : "metric.type",
+          "a Michel inflow falls onto a Schwarzschild hole: metric.type = 'kerr_schild' with "
+          "spin 0");
+  if (in.type == "michel") {
+    // Particles are placed outside the horizon, where the flow starts; inside it they fall on.
+    require(in.r_min > 2.0 * m.mass, r, "initial.r_min",
+            "must lie outside the horizon r = 2M = " + std::to_string(2.0 * m.mass));
+  }
   if (in.type == "stationary") {
     require(s.eos == "ideal", r, "physics.eos",
             "the stationary state is set up for the ideal gas only");

@@ -70,7 +70,10 @@ const Schema& scene_schema() {
                          {"zmax", number()},
                          {"back", string()},
                          {"front", string()},
-                         {"frozen_supports", number()}});
+                         {"frozen_supports", number()},
+                         {"inner_radius", number()},
+                         {"outer_radius", number()},
+                         {"absorb_radius", number()}});
     s["initial"] = table({{"type", string()},
                           {"particles", integer()},
                           {"placement", string()},
@@ -107,6 +110,9 @@ const Schema& scene_schema() {
                           {"centre", {Kind::NumberArray, nullptr}},
                           {"geometry", string()},
                           {"ux", number()},
+                          {"sonic_radius", number()},
+                          {"r_min", number()},
+                          {"r_max", number()},
                           {"position", {Kind::NumberArray, nullptr}},
                           {"velocity", {Kind::NumberArray, nullptr}}});
     s["metric"] = table({{"type", string()},

@@ -16,6 +16,10 @@ nlohmann::json norms_json(const std::map<std::string, double>& norms) {
 }
 
 std::string plateau_gate_name(const PlateauCheck& c, long resolution, bool absolute) {
+  if (c.field == "mdot")
+    return "accretion rate 4 pi r^2 N* |v^r| / exact - 1 on r in [" +
+           std::to_string(c.region_min).substr(0, 5) + ", " +
+           std::to_string(c.region_max).substr(0, 5) + "] at N=" + std::to_string(resolution);
   return std::string(absolute ? "mean |" : "mean ") + c.field + "/exact - 1" +
          (absolute ? "|" : "") + " on [" + std::to_string(c.region_min).substr(0, 5) + ", " +
          std::to_string(c.region_max).substr(0, 5) + "] at N=" + std::to_string(resolution);

@@ -1,8 +1,10 @@
 // Genuinely multi-dimensional exact references, evaluated at a particle's position
-// (reference.hpp, PointReference): the boosted vortex and the relativistic Noh problem.
+// (reference.hpp, PointReference): the boosted vortex, the relativistic Noh problem and Michel
+// accretion.
 #include <cmath>
 #include <optional>
 
+#include "relsph/exact/michel.hpp"
 #include "relsph/exact/noh.hpp"
 #include "relsph/exact/vortex.hpp"
 #include "relsph/solver/errors.hpp"
@@ -58,10 +60,33 @@ class NohReference final : public PointReference {
   exact::RelativisticNoh noh_;
 };
 
+// Michel accretion in Kerr–Schild coordinates (exact/michel.hpp): W = u^t_KS, so that W rho is
+// the computing-frame N* (sqrt(-g) = 1), and v the coordinate velocity dx/dt, radial.
+class MichelReference final : public PointReference {
+ public:
+  explicit MichelReference(const solver::Scene& s)
+      : michel_(s.gamma, s.initial.sonic_radius, s.initial.K, s.metric.mass) {}
+  std::string name() const override { return "Michel accretion (Kerr-Schild coordinates)"; }
+  PointSample at(const double* x, int dimension, double t) const override {
+    (void)t;
+    double r2 = 0.0;
+    for (int d = 0; d < dimension; ++d) r2 += x[d] * x[d];
+    const double r = std::sqrt(r2);
+    const exact::MichelState q = michel_.at(r);
+    PointSample out{q.n, q.P, q.ut_ks, {0.0, 0.0, 0.0}};
+    for (int d = 0; d < dimension; ++d)
+      out.v[static_cast<std::size_t>(d)] = q.kerr_schild_velocity() * x[d] / r;
+    return out;
+  }
+
+ private:
+  exact::MichelAccretion michel_;
+};
+
 }  // namespace
 
 bool is_point_reference(const std::string& reference) {
-  return reference == "vortex" || reference == "noh";
+  return reference == "vortex" || reference == "noh" || reference == "michel";
 }
 
 std::unique_ptr<PointReference> make_point_reference(const solver::Scene& scene) {
@@ -70,10 +95,13 @@ std::unique_ptr<PointReference> make_point_reference(const solver::Scene& scene)
     return std::make_unique<VortexReference>(scene);
   }
   if (ref == "noh" && scene.initial.type == "noh") return std::make_unique<NohReference>(scene);
-  throw solver::InputError(scene.file.string() + ": key 'verify.reference' = '" + ref +
-                           "' does not fit initial.type = '" + scene.initial.type + "' in " +
-                           std::to_string(scene.dimension) +
-                           "-D (vortex: 2-D vortex scenes; noh: noh scenes)");
+  if (ref == "michel" && scene.initial.type == "michel")
+    return std::make_unique<MichelReference>(scene);
+  throw solver::InputError(
+      scene.file.string() + ": key 'verify.reference' = '" + ref +
+      "' does not fit initial.type = '" + scene.initial.type + "' in " +
+      std::to_string(scene.dimension) +
+      "-D (vortex: 2-D vortex scenes; noh: noh scenes; michel: michel scenes)");
 }
 
 }  // namespace relsph::verification

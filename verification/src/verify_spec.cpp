@@ -32,12 +32,12 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
   s.reference = (*v)["reference"].value_or(std::string());
   const std::vector<std::string> refs{"riemann",        "advection", "wall_shock", "simple_wave",
                                       "self",           "vortex",    "noh",        "gauge_wave",
-                                      "periodic_lapse", "geodesic"};
+                                      "periodic_lapse", "geodesic",  "michel"};
   if (std::find(refs.begin(), refs.end(), s.reference) == refs.end()) {
     fail("reference",
          "'" + s.reference +
              "' is not one of riemann, advection, wall_shock, simple_wave, self, vortex, noh, "
-             "gauge_wave, periodic_lapse, geodesic");
+             "gauge_wave, periodic_lapse, geodesic, michel");
   }
   if (const toml::array* f = (*v)["fields"].as_array()) {
     for (const auto& e : *f) s.fields.push_back(std::string(e.value<std::string>().value()));
@@ -132,7 +132,14 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
     for (const auto& e : *plateaus) {
       const toml::table& t = *e.as_table();
       PlateauCheck c;
-      c.field = field_of_check(t, "plateau");
+      // "mdot": the accretion rate of a radial inflow (plateau_deviation_at_points).
+      if (t["field"].value_or(std::string()) == "mdot") {
+        if (s.reference != "michel")
+          fail("plateau", "field 'mdot' (the accretion rate) needs reference = 'michel'");
+        c.field = "mdot";
+      } else {
+        c.field = field_of_check(t, "plateau");
+      }
       std::tie(c.region_min, c.region_max) = interval_of_check(t, "plateau", "region");
       c.max_relative = t["max_relative"].value_or(0.0);
       if (!(c.max_relative > 0.0)) fail("plateau", "needs max_relative > 0");

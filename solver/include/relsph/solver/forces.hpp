@@ -124,16 +124,20 @@ void compute_derivatives(const ParticleSet<Physics::D>& p, const Nb& nb,
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t a = 0; a < nr; ++a) {
     if (!selected(active, a)) continue;
+    if (p.frozen[a]) {
+      // Frozen and driven particles do not evolve (their state is given), and no limit of the
+      // step or of the switch reads their signal speeds.
+      out.dS[a] = Vec<D>::Zero();
+      out.deps[a] = 0.0;
+      out.vsig_max[a] = out.vsig_min[a] = out.vsig_courant[a] = 0.0;
+      continue;
+    }
     const ForceSelf<D> self = make_force_self(p, factors, a);
     ForceSums<D> sum;
     nb.for_each_symmetric(
         a, [&](std::size_t b) { force_pair<Physics>(p, factors, diss, self, b, sum); });
     if constexpr (!Physics::Metric::is_flat)
       add_metric_source<Physics>(p, (*factors.metric)[a], a, sum);
-    if (p.frozen[a]) {
-      sum.dS = Vec<D>::Zero();
-      sum.deps = 0.0;
-    }
     out.dS[a] = sum.dS;
     out.deps[a] = sum.deps;
     out.vsig_max[a] = sum.vsig_max;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "relsph/solver/errors.hpp"
@@ -58,8 +59,22 @@ struct Axis {
   }
 };
 
+/// The spherical zones of a radial flow about the origin (domain.inner_radius, outer_radius,
+/// absorb_radius; radial_inflow.hpp): particles at r < inner or r > outer are driven, at every
+/// stage, by the scene's stationary state at their position (the flow's boundary conditions; the
+/// outer layer is the reservoir that feeds the inflow); particles at r < absorb are removed at
+/// the start of a step. Inactive by default.
+struct RadialZones {
+  double inner = 0.0;
+  double outer = std::numeric_limits<double>::infinity();
+  double absorb = 0.0;
+  bool active() const { return inner > 0.0 || std::isfinite(outer) || absorb > 0.0; }
+  bool driven(double r) const { return r < inner || r > outer; }
+};
+
 struct Domain {
   std::array<Axis, 3> axis{};
+  RadialZones zones;
   const Axis& x() const { return axis[0]; }
   Axis& x() { return axis[0]; }
   /// The volume (length, area) of the first D axes.

@@ -27,6 +27,32 @@ class ParticleOrder {
   /// permute further per-particle vectors of double, Vec<D>, int64 or uint8 (the switch's
   /// history, the leapfrog's rates, the block schedule) with the same permutation. Returns whether
   /// it re-ordered.
+  /// Removes the real particles whose `keep` entry is 0, keeping the order of the others: every
+  /// permuted field of the registry, and every field `more(f)` gives (of the real particles'
+  /// size), shrinks to the particles kept (ghosts are made anew at the next stage). Returns how
+  /// many were removed.
+  template <class MoreFields>
+  std::size_t remove(ParticleSet<D>& p, const std::vector<std::uint8_t>& keep, MoreFields&& more) {
+    const std::size_t nr = p.n_real;
+    perm_.clear();
+    for (std::size_t i = 0; i < nr; ++i)
+      if (keep[i]) perm_.push_back(i);
+    const std::size_t kept = perm_.size();
+    if (kept == nr) return 0;
+    const auto apply = [&](auto& field) {
+      if (field.size() < nr) return;
+      for (std::size_t i = 0; i < kept; ++i) field[i] = field[perm_[i]];  // perm_[i] >= i
+      field.resize(kept);
+    };
+    p.for_each_field([&](const FieldInfo& info, auto& field) {
+      if (info.permuted) apply(field);
+    });
+    more(apply);
+    p.n_real = kept;
+    p.resize(kept, !p.omega.empty(), !p.K.empty());
+    return nr - kept;
+  }
+
   template <class MoreFields>
   bool sort(ParticleSet<D>& p, long step, MoreFields&& more) {
     const std::size_t nr = p.n_real;

@@ -28,56 +28,75 @@ struct RecoveryTally {
 /// particle (curved metrics only). The thermal state comes from P and the summed density, or,
 /// with `profile_density` (the placement's N per particle), from P and the profile (the exact
 /// entropy across a jump). Throws InputError for a state that is not physical.
+/// Particle i's numerical variables from its primitives (conserved_from_primitives; the
+/// driven layers of a radial flow, every stage). `n_thermal_density`: the density the thermal
+/// state is taken at (the summed N, or the profile's).
+template <class Physics>
+void conserved_from_primitive(const typename Physics::Eos& eos, ParticleSet<Physics::D>& p,
+                              std::size_t i, const LocalMetric<Physics::D>* metric,
+                              double thermal_density) {
+  constexpr int D = Physics::D;
+  using Metric = typename Physics::Metric;
+  constexpr bool curved = !Metric::is_flat;
+  // Flat: gamma from the placement, n = N / gamma. Curved: N* = sqrt(-g) Theta n with
+  // Theta = u^t from the coordinate velocity, and gamma holds the Eulerian W = alpha Theta.
+  double gamma = p.gamma[i];
+  double density_factor = gamma;  // N / n
+  if constexpr (curved) {
+    const LocalMetric<D>& m = *metric;
+    const double theta = coordinate_lorentz_factor<D>(m, p.v[i]);
+    if (!std::isfinite(theta)) {
+      std::ostringstream msg;
+      msg << "velocity " << p.v[i].transpose() << " of particle " << p.id[i]
+          << " at x = " << p.x[i].transpose() << " is not timelike in the " << Metric::name
+          << " metric";
+      throw InputError(msg.str());
+    }
+    gamma = m.alpha * theta;
+    density_factor = m.sqrt_minus_g() * theta;
+    p.gamma[i] = gamma;
+  } else {
+    (void)metric;
+  }
+  const double n = p.N[i] / density_factor;
+  const double n_thermal = thermal_density / density_factor;
+  const double u = eos.internal_energy_from_pressure(n_thermal, p.P[i]);
+  p.P[i] = eos.pressure(n, u);
+  const double y = eos.enthalpy_excess(n, u);
+  const double w = 1.0 + y;
+  p.n[i] = n;
+  p.u[i] = u;
+  p.y[i] = y;
+  p.cs[i] = std::sqrt(eos.sound_speed_squared(n, u));
+  if constexpr (curved) {
+    const double theta = gamma / metric->alpha;
+    p.S[i] = canonical_momentum<D>(*metric, p.v[i], theta, w);
+    p.eps[i] = p.S[i].dot(p.v[i]) + (1.0 + u) / theta;  // SPEC.md §3
+  } else {
+    p.S[i] = gamma * w * p.v[i];
+    p.eps[i] = gamma * w - p.P[i] / p.N[i];
+  }
+  if (!std::isfinite(p.eps[i]) || !(p.P[i] >= 0.0)) {
+    std::ostringstream msg;
+    msg << "unphysical state of particle " << p.id[i] << " at x = " << p.x[i].transpose()
+        << ": N = " << p.N[i] << ", P = " << p.P[i] << ", gamma = " << gamma;
+    throw InputError(msg.str());
+  }
+}
+
+/// The numerical variables of the real particles from their primitives: `p` holds x, v, gamma
+/// (flat space: from the placement), P and the summed N; `metric_points` the metric at each
+/// particle (curved metrics only). The thermal state comes from P and the summed density, or,
+/// with `profile_density` (the placement's N per particle), from P and the profile (the exact
+/// entropy across a jump). Throws InputError for a state that is not physical.
 template <class Physics>
 void conserved_from_primitives(const typename Physics::Eos& eos, ParticleSet<Physics::D>& p,
                                const std::vector<LocalMetric<Physics::D>>& metric_points,
                                const std::vector<double>* profile_density) {
-  constexpr int D = Physics::D;
-  using Metric = typename Physics::Metric;
-  constexpr bool curved = !Metric::is_flat;
+  constexpr bool curved = !Physics::Metric::is_flat;
   for (std::size_t i = 0; i < p.n_real; ++i) {
-    // Flat: gamma from the placement, n = N / gamma. Curved: N* = sqrt(-g) Theta n with
-    // Theta = u^t from the coordinate velocity, and gamma holds the Eulerian W = alpha Theta.
-    double gamma = p.gamma[i];
-    double density_factor = gamma;  // N / n
-    if constexpr (curved) {
-      const LocalMetric<D>& m = metric_points[i];
-      const double theta = coordinate_lorentz_factor<D>(m, p.v[i]);
-      if (!std::isfinite(theta)) {
-        std::ostringstream msg;
-        msg << "initial velocity " << p.v[i].transpose() << " of particle " << p.id[i]
-            << " at x = " << p.x[i].transpose() << " is not timelike in the " << Metric::name
-            << " metric";
-        throw InputError(msg.str());
-      }
-      gamma = m.alpha * theta;
-      density_factor = m.sqrt_minus_g() * theta;
-      p.gamma[i] = gamma;
-    }
-    const double n = p.N[i] / density_factor;
-    const double n_thermal = profile_density ? (*profile_density)[i] / density_factor : n;
-    const double u = eos.internal_energy_from_pressure(n_thermal, p.P[i]);
-    p.P[i] = eos.pressure(n, u);
-    const double y = eos.enthalpy_excess(n, u);
-    const double w = 1.0 + y;
-    p.n[i] = n;
-    p.u[i] = u;
-    p.y[i] = y;
-    p.cs[i] = std::sqrt(eos.sound_speed_squared(n, u));
-    if constexpr (curved) {
-      const double theta = gamma / metric_points[i].alpha;
-      p.S[i] = canonical_momentum<D>(metric_points[i], p.v[i], theta, w);
-      p.eps[i] = p.S[i].dot(p.v[i]) + (1.0 + u) / theta;  // SPEC.md §3
-    } else {
-      p.S[i] = gamma * w * p.v[i];
-      p.eps[i] = gamma * w - p.P[i] / p.N[i];
-    }
-    if (!std::isfinite(p.eps[i]) || !(p.P[i] >= 0.0)) {
-      std::ostringstream msg;
-      msg << "unphysical initial state of particle " << p.id[i] << " at x = " << p.x[i].transpose()
-          << ": N = " << p.N[i] << ", P = " << p.P[i] << ", gamma = " << gamma;
-      throw InputError(msg.str());
-    }
+    conserved_from_primitive<Physics>(eos, p, i, curved ? &metric_points[i] : nullptr,
+                                      profile_density ? (*profile_density)[i] : p.N[i]);
   }
 }
 

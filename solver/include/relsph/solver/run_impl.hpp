@@ -13,6 +13,7 @@
 #include "relsph/solver/angular_momentum.hpp"
 #include "relsph/solver/errors.hpp"
 #include "relsph/solver/initial_conditions.hpp"
+#include "relsph/solver/radial_inflow.hpp"
 #include "relsph/solver/run.hpp"
 #include "relsph/solver/scene_params.hpp"
 #include "relsph/solver/test_particles.hpp"
@@ -205,6 +206,9 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
     try {
       Simulation<Physics> sim(make_eos<typename Physics::Eos>(scene), params, std::move(initial),
                               make_metric<typename Physics::Metric>(scene));
+      if constexpr (D > 1) {
+        if (params.domain.zones.active()) sim.drive_layers_with(michel_point_profile<D>(scene));
+      }
       const Totals<D> t0 = sim.totals();
       // The vortex's angular momentum about its centre, which moves with the boost.
       constexpr bool flat = Physics::Metric::is_flat;
@@ -305,7 +309,8 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
             {"admissibility_limited_steps", r.counters.admissibility_limited},
             {"rejected_steps", r.counters.rejected},
             {"particle_steps", r.counters.particle_steps},
-            {"integral_fallbacks", r.counters.integral_fallbacks}}},
+            {"integral_fallbacks", r.counters.integral_fallbacks},
+            {"absorbed", r.counters.absorbed}}},
           {"physics",
            {{"configuration", configuration_key(D, scene.kernel, scene.eos, scene.dissipation,
                                                 scene.grad_h, scene.metric.type)},

@@ -19,6 +19,7 @@ template <class PhysicsT>
 double Simulation<PhysicsT>::runge_kutta_step(double dt_limit) {
   wrap_periodic(p_, params_.domain);
   sort_real_particles();
+  apply_radial_zones();
   const std::size_t nr = p_.n_real;
   x0_.assign(p_.x.begin(), p_.x.begin() + static_cast<long>(nr));
   s0_.assign(p_.S.begin(), p_.S.begin() + static_cast<long>(nr));

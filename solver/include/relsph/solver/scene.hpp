@@ -73,10 +73,11 @@ struct ProfileLine {
 /// The initial state of a scene; `type` selects which fields are used.
 struct InitialState {
   std::string type;  ///< riemann | sine | square | wall_inflow | simple_wave | pulse | vortex | noh
+                     ///< | stationary | michel | test_particle
   /// Default resolution: 1-D the particle number; 2-D/3-D the lattice count per unit length along
   /// x in the first (left, or mean) state.
   long particles = 0;
-  std::string placement;  ///< equal_nu | uniform | graded
+  std::string placement;  ///< equal_nu | uniform | graded | shells (michel)
   std::string lattice =
       "cubic";  ///< 2-D/3-D: cubic (square in 2-D) | hexagonal (2-D) | close_packed (3-D)
   std::vector<long> waves;   ///< 2-D/3-D periodic profiles: wavelengths along each axis of the box
@@ -119,6 +120,11 @@ struct InitialState {
   std::string geometry;  ///< cylindrical (2-D) | spherical (3-D)
   // stationary (static_lapse metric): rest density rho_ref and u^x = ux at x = 0, P = K n^Gamma
   double ux = 0.0;
+  // michel (3-D, kerr_schild with spin 0): the transonic inflow of P = K n^Gamma through the
+  // sonic radius, on equal-nu spherical shells (placement = "shells") from r_min to r_max
+  double sonic_radius = 8.0;
+  double r_min = 2.0;
+  double r_max = 20.0;
   // test_particle: one cold particle (P = 0, no SPH sums) at `position` with coordinate velocity
   // dx/dt = `velocity` (D components each)
   std::array<double, 3> position{0.0, 0.0, 0.0};

@@ -35,6 +35,7 @@
 #include "relsph/solver/particle_order.hpp"
 #include "relsph/solver/particles.hpp"
 #include "relsph/solver/physics.hpp"
+#include "relsph/solver/point_state.hpp"
 #include "relsph/solver/primitive_pass.hpp"
 #include "relsph/solver/recovery.hpp"
 #include "relsph/solver/time_step.hpp"
@@ -81,6 +82,7 @@ struct RunCounters {
   /// physics.gradient = "integral": particle-stages whose neighbours were too close to a line
   /// (a plane) for the matrix, which took the kernel gradient (integral_gradients.hpp)
   long integral_fallbacks = 0;
+  long absorbed = 0;  ///< radial flows: particles removed inside domain.absorb_radius
 };
 
 template <int D>
@@ -136,6 +138,16 @@ class Simulation {
     }
     sort_real_particles();
     initialise_from_primitives();
+  }
+
+  /// Radial flows (Domain::zones): the stationary state that the particles of the driven
+  /// layers take at their position at every stage (radial_inflow.hpp). Needed, and only
+  /// accepted, when the domain has zones.
+  void drive_layers_with(PointProfile<D> state) {
+    if (!params_.domain.zones.active())
+      throw InputError("driven layers need the radial zones of domain.inner_radius/outer_radius");
+    if (leapfrog_) throw InputError("driven layers are built for the Runge-Kutta integrators");
+    driven_state_ = std::move(state);
   }
 
   const ParticleSet<D>& particles() const { return p_; }
@@ -249,6 +261,11 @@ class Simulation {
     if (reordered) ++counters_.resorts;
   }
 
+  // Radial zones (radial_zones.hpp): removal inside the absorbing radius and the driven layers.
+  void apply_radial_zones();
+  void drive_layer_density();
+  void drive_layer_state();
+
   // Stage preparation (stage_preparation.hpp): ghosts, density and h, primitives, pair lists.
   Reach reach() const;
   void prepare_density(const ParticleMask* due = nullptr);
@@ -354,6 +371,8 @@ class Simulation {
   std::vector<double> radius_;
   std::vector<typename Neighbours<D>::Candidates> ranges_;
   ParticleOrder<D> order_;
+  PointProfile<D> driven_state_;  ///< radial flows: the driven layers' state (else empty)
+  ParticleMask keep_;             ///< scratch: the particles apply_radial_zones keeps
   double t_ = 0.0;
   double dt_prev_ = 0.0;
   long steps_ = 0;
@@ -365,5 +384,6 @@ class Simulation {
 // The integrators and the stage preparation, defined out of the class (one file each).
 #include "relsph/solver/block_leapfrog.hpp"     // IWYU pragma: keep
 #include "relsph/solver/leapfrog_step.hpp"      // IWYU pragma: keep
+#include "relsph/solver/radial_zones.hpp"       // IWYU pragma: keep
 #include "relsph/solver/runge_kutta_step.hpp"   // IWYU pragma: keep
 #include "relsph/solver/stage_preparation.hpp"  // IWYU pragma: keep

@@ -1,0 +1,72 @@
+#pragma once
+// Michel (relativistic Bondi) accretion as the solver sets it up: the stationary, transonic,
+// adiabatic inflow of P = K n^Gamma onto a Schwarzschild hole of mass M, in Kerr–Schild
+// coordinates (metric.hpp, KerrSchild with spin 0). Computed here independently of the oracle
+// (exact/michel.cpp solves the Bernoulli function for the temperature; this file solves it for the
+// four-velocity).
+//
+// With the polytropic index m = 1/(Gamma - 1), T = P/n = K n^(1/m), h = 1 + (m + 1) T and
+// u = |u^r|:
+//   sonic point   u_c^2 = M/(2 r_c), T_c = (m/(m + 1)) u_c^2 / (1 - (m + 3) u_c^2)
+//                 (c_s^2 = u_c^2 / (1 - 3 u_c^2) there),
+//   baryon flux   n u r^2 = F = n_c u_c r_c^2,
+//   Bernoulli     h^2 (1 - 2M/r + u^2) = B = h_c^2 (1 - 3M/(2 r_c)),
+// so at each r, u is a root of G(u) = h(n = F/(u r^2))^2 (1 - 2M/r + u^2) - B. G -> +inf for
+// u -> 0 and u -> inf, with one minimum between: the small root is subsonic (taken outside r_c),
+// the large one supersonic (inside). Kerr–Schild time: g_tt = -(1 - 2M/r), g_tr = 2M/r,
+// g_rr = 1 + 2M/r, so that u^t solves -f (u^t)^2 + (4M/r) u^r u^t + (1 + 2M/r)(u^r)^2 = -1,
+// f = 1 - 2M/r; its regular root is u^t = (1 + (1 + 2M/r) u^2) / (sqrt(f + u^2) + (2M/r) u)
+// for u^r = -u. The computing-frame density is N* = sqrt(-g) u^t n = u^t n (sqrt(-g) = 1), and
+// the coordinate velocity dr/dt = u^r/u^t, radial.
+#include <vector>
+
+#include "relsph/solver/point_state.hpp"
+
+namespace relsph::solver {
+
+struct Scene;
+
+class MichelInflow {
+ public:
+  /// The flow on [r_min, r_max] (r_min > 0), tabulated in ln r and interpolated (cubic,
+  /// relative error below 1e-10). Throws InputError for parameters without a transonic flow.
+  MichelInflow(double gamma, double K, double sonic_radius, double mass, double r_min,
+               double r_max);
+
+  struct Radial {
+    double n = 0.0;                        ///< rest-frame density
+    double P = 0.0;                        ///< pressure K n^Gamma
+    double ur = 0.0;                       ///< u^r < 0
+    double ut = 0.0;                       ///< Kerr–Schild u^t
+    double N() const { return ut * n; }    ///< computing-frame density N*
+    double vr() const { return ur / ut; }  ///< dr/dt
+  };
+  /// The flow at r in [r_min, r_max] (outside: InputError).
+  Radial at(double r) const;
+  /// The same by root finding (no table): the table's source, and a check of it.
+  Radial solve(double r) const;
+  /// The rest mass crossing any sphere per unit time, 4 pi n |u^r| r^2.
+  double accretion_rate() const;
+  double sonic_radius() const { return r_c_; }
+
+ private:
+  double bernoulli_excess(double r, double u) const;  // G(u)
+  Radial state(double r, double u) const;
+
+  double gamma_ = 4.0 / 3.0;
+  double K_ = 1.0;
+  double r_c_ = 8.0;
+  double mass_ = 1.0;
+  double flux_ = 0.0;       // F = n u r^2
+  double bernoulli_ = 0.0;  // B
+  double log_r_min_ = 0.0;
+  double dlog_r_ = 0.0;
+  std::vector<double> log_u_;  // ln u on the grid of ln r
+};
+
+/// The Michel flow of the scene (initial.type = michel) at points of its D-dimensional box:
+/// N*, P and the coordinate velocity, radial about the origin.
+template <int D>
+PointProfile<D> michel_point_profile(const Scene& scene);
+
+}  // namespace relsph::solver

@@ -1,0 +1,108 @@
+#pragma once
+// The radial zones of Simulation (included at the end of simulation.hpp; geometry.hpp,
+// RadialZones): the boundaries of a radial flow about the origin.
+//   - At the start of every step, the particles inside the absorbing radius are removed (counted
+//     in RunCounters::absorbed), and every particle is flagged driven or not by its radius: a
+//     particle of the outer reservoir that has crossed the outer radius inwards becomes an SPH
+//     particle, and one that has crossed the inner radius becomes driven.
+//   - At every stage, a driven particle takes the stationary state at its position: N* and h
+//     before the density sums (drive_layer_density), and (S, eps) with the primitives once the
+//     stage's metric is known (drive_layer_state). Its position follows the integrator with that
+//     velocity, so it moves on the flow's stream line to the integrator's order.
+// Driven particles are frozen particles whose state is not their initial one: everything else
+// (no rates, no time-step limit, no switch) is what frozen particles already have.
+#include <cmath>
+#include <cstddef>
+#include <exception>
+#include <sstream>
+
+namespace relsph::solver {
+
+template <class PhysicsT>
+void Simulation<PhysicsT>::apply_radial_zones() {
+  const RadialZones& z = params_.domain.zones;
+  if (!z.active()) return;
+  if (!driven_state_)
+    throw std::logic_error("Simulation: radial zones without a driven state (drive_layers_with)");
+  const std::size_t nr = p_.n_real;
+  keep_.assign(nr, 1);
+  for (std::size_t i = 0; i < nr; ++i) keep_[i] = p_.x[i].norm() >= z.absorb ? 1 : 0;
+  counters_.absorbed += static_cast<long>(order_.remove(p_, keep_, [&](const auto& apply) {
+    if constexpr (with_K) switch_.for_each_field(apply);
+  }));
+  double r_far = 0.0;
+  double h_far = 0.0;
+  for (std::size_t i = 0; i < p_.n_real; ++i) {
+    const double r = p_.x[i].norm();
+    p_.frozen[i] = z.driven(r) ? 1 : 0;
+    if (r > r_far) {
+      r_far = r;
+      h_far = p_.h[i];
+    }
+    // An SPH particle needs driven neighbours across its whole support inside the inner radius.
+    if (!p_.frozen[i] && r - Kernel::support * p_.h[i] < z.absorb) {
+      std::ostringstream msg;
+      msg << "domain.absorb_radius = " << z.absorb << ": the driven layer from it to "
+          << "domain.inner_radius = " << z.inner << " is thinner than the kernel support "
+          << Kernel::support * p_.h[i] << " of particle " << p_.id[i] << " at r = " << r
+          << " (t = " << t_ << "); lower the absorbing radius or raise the inner one";
+      throw NumericalError(msg.str());
+    }
+  }
+  // The outer reservoir moves inwards with the flow: it must cover the supports of the SPH
+  // particles at the outer radius for the whole run.
+  if (std::isfinite(z.outer) && r_far < z.outer + Kernel::support * h_far) {
+    std::ostringstream msg;
+    msg << "the outer driven layer has run out at t = " << t_ << " (step " << steps_
+        << "): its outermost particle is at r = " << r_far << ", within a kernel support ("
+        << Kernel::support * h_far << ") of domain.outer_radius = " << z.outer
+        << "; place the shells further out (initial.r_max) or end the run earlier";
+    throw NumericalError(msg.str());
+  }
+}
+
+// Each pass runs over the driven particles in parallel; an error at one (a position outside the
+// profile's range, a state that is not physical) is raised after the loop (one of them if
+// several fail).
+template <class PhysicsT>
+void Simulation<PhysicsT>::drive_layer_density() {
+  const std::size_t nr = p_.n_real;
+  std::exception_ptr error;
+#pragma omp parallel for schedule(static) num_threads(params_.threads)
+  for (std::size_t i = 0; i < nr; ++i) {
+    if (!p_.frozen[i]) continue;
+    try {
+      const PointState<D> q = driven_state_(p_.x[i]);
+      p_.N[i] = q.N;
+      p_.h[i] = params_.eta * std::pow(p_.nu[i] / q.N, 1.0 / D);
+      p_.P[i] = q.P;
+      p_.v[i] = q.v;
+      p_.gamma[i] = q.W;
+    } catch (...) {
+#pragma omp critical
+      if (!error) error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+template <class PhysicsT>
+void Simulation<PhysicsT>::drive_layer_state() {
+  const std::size_t nr = p_.n_real;
+  std::exception_ptr error;
+#pragma omp parallel for schedule(static) num_threads(params_.threads)
+  for (std::size_t i = 0; i < nr; ++i) {
+    if (!p_.frozen[i]) continue;
+    const LocalMetric<D>* m = nullptr;
+    if constexpr (curved) m = &metric_points_.points()[i];
+    try {
+      conserved_from_primitive<Physics>(eos_, p_, i, m, p_.N[i]);
+    } catch (...) {
+#pragma omp critical
+      if (!error) error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace relsph::solver

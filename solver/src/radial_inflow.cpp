@@ -1,0 +1,170 @@
+// Michel accretion as the solver sets it up (radial_inflow.hpp).
+#include "relsph/solver/radial_inflow.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+#include "relsph/solver/errors.hpp"
+#include "relsph/solver/scene.hpp"
+
+namespace relsph::solver {
+
+namespace {
+constexpr double kLogUMin = -30.0;  // the brackets of the root in ln u = ln |u^r|
+constexpr double kLogUMax = 8.0;
+constexpr double kTableStep = 1.0e-3;  // of the table in ln r: cubic error ~ step^4
+}  // namespace
+
+MichelInflow::MichelInflow(double gamma, double K, double sonic_radius, double mass, double r_min,
+                           double r_max)
+    : gamma_(gamma), K_(K), r_c_(sonic_radius), mass_(mass) {
+  const double m = 1.0 / (gamma - 1.0);
+  const double uc2 = mass / (2.0 * sonic_radius);
+  const double denominator = 1.0 - (m + 3.0) * uc2;
+  if (!(gamma > 1.0 && gamma <= 2.0) || !(K > 0.0) || !(mass > 0.0) || !(denominator > 0.0) ||
+      !(r_min > 0.0) || !(r_max > r_min)) {
+    std::ostringstream msg;
+    msg << "Michel inflow: no transonic solution for Gamma = " << gamma << ", K = " << K
+        << ", sonic radius " << sonic_radius << ", M = " << mass
+        << " (needs 1 < Gamma <= 2, K > 0, M > 0 and a sonic radius above (m + 3) M / 2 = "
+        << 0.5 * (m + 3.0) * mass << ", m = 1/(Gamma - 1)), on r in [" << r_min << ", " << r_max
+        << "]";
+    throw InputError(msg.str());
+  }
+  const double Tc = m / (m + 1.0) * uc2 / denominator;
+  const double nc = std::pow(Tc / K, m);
+  const double hc = 1.0 + (m + 1.0) * Tc;
+  flux_ = nc * std::sqrt(uc2) * sonic_radius * sonic_radius;
+  bernoulli_ = hc * hc * (1.0 - 1.5 * mass / sonic_radius);
+  log_r_min_ = std::log(r_min);
+  const double span = std::log(r_max) - log_r_min_;
+  const auto cells = static_cast<std::size_t>(std::max(16.0, std::ceil(span / kTableStep)));
+  dlog_r_ = span / static_cast<double>(cells);
+  // Two points beyond each end, so that every interval has a centred four-point stencil.
+  log_u_.resize(cells + 5);
+  for (std::size_t k = 0; k < log_u_.size(); ++k) {
+    const double r = std::exp(log_r_min_ + (static_cast<double>(k) - 2.0) * dlog_r_);
+    log_u_[k] = std::log(-solve(r).ur);
+  }
+}
+
+double MichelInflow::bernoulli_excess(double r, double u) const {
+  const double n = flux_ / (u * r * r);
+  const double T = K_ * std::pow(n, gamma_ - 1.0);
+  const double h = 1.0 + gamma_ / (gamma_ - 1.0) * T;
+  return h * h * (1.0 - 2.0 * mass_ / r + u * u) - bernoulli_;
+}
+
+MichelInflow::Radial MichelInflow::state(double r, double u) const {
+  Radial q;
+  q.n = flux_ / (u * r * r);
+  q.P = K_ * std::pow(q.n, gamma_);
+  q.ur = -u;
+  const double b = 2.0 * mass_ / r;
+  q.ut = (1.0 + (1.0 + b) * u * u) / (std::sqrt(1.0 - b + u * u) + b * u);
+  return q;
+}
+
+MichelInflow::Radial MichelInflow::solve(double r) const {
+  const auto G = [&](double s) { return bernoulli_excess(r, std::exp(s)); };
+  double lo = kLogUMin;
+  double hi = kLogUMax;
+  const double f = 1.0 - 2.0 * mass_ / r;
+  if (std::abs(r - r_c_) <= 1e-13 * r_c_) return state(r, std::sqrt(0.5 * mass_ / r_c_));
+  if (f <= 0.0) {
+    // Inside the horizon G increases with u from u^2 = -f (where G = -B): one root.
+    lo = 0.5 * std::log(-f) + 1e-15;
+  } else {
+    // G falls, then rises with ln u, its minimum where the flow is sonic (G' ∝ v^2 - c_s^2):
+    // golden-section search for it, then the root on the branch of this side of r_c.
+    double a = lo;
+    double b = hi;
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double c = b - g * (b - a);
+    double d = a + g * (b - a);
+    double Gc = G(c);
+    double Gd = G(d);
+    for (int k = 0; k < 200 && b - a > 1e-14; ++k) {
+      if (Gc < Gd) {
+        b = d;
+        d = c;
+        Gd = Gc;
+        c = b - g * (b - a);
+        Gc = G(c);
+      } else {
+        a = c;
+        c = d;
+        Gc = Gd;
+        d = a + g * (b - a);
+        Gd = G(d);
+      }
+    }
+    const double s_min = 0.5 * (a + b);
+    // At (or within round-off of) r_c the two roots merge into the minimum.
+    if (!(G(s_min) < 0.0)) return state(r, std::exp(s_min));
+    if (r > r_c_) {
+      hi = s_min;  // subsonic: the small root
+    } else {
+      lo = s_min;  // supersonic: the large root
+    }
+  }
+  double G_lo = G(lo);
+  for (int k = 0; k < 200 && hi - lo > 1e-15 * std::max(1.0, std::abs(lo)); ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const double Gm = G(mid);
+    if ((Gm < 0.0) == (G_lo < 0.0)) {
+      lo = mid;
+      G_lo = Gm;
+    } else {
+      hi = mid;
+    }
+  }
+  return state(r, std::exp(0.5 * (lo + hi)));
+}
+
+MichelInflow::Radial MichelInflow::at(double r) const {
+  const double s = (std::log(r) - log_r_min_) / dlog_r_ + 2.0;  // index on the table
+  const double last = static_cast<double>(log_u_.size()) - 3.0;
+  if (!(s >= 2.0 - 1e-9 && s <= last + 1e-9)) {
+    std::ostringstream msg;
+    msg << "Michel inflow: r = " << r << " lies outside the tabulated range ["
+        << std::exp(log_r_min_) << ", " << std::exp(log_r_min_ + (last - 2.0) * dlog_r_) << "]";
+    throw InputError(msg.str());
+  }
+  const auto k = static_cast<std::size_t>(std::clamp(std::floor(s), 2.0, last - 1.0));
+  const double t = s - static_cast<double>(k);  // in [0, 1] between nodes k and k + 1
+  // Cubic Lagrange interpolation through the nodes k - 1 .. k + 2.
+  const double w0 = -t * (t - 1.0) * (t - 2.0) / 6.0;
+  const double w1 = (t + 1.0) * (t - 1.0) * (t - 2.0) / 2.0;
+  const double w2 = -(t + 1.0) * t * (t - 2.0) / 2.0;
+  const double w3 = (t + 1.0) * t * (t - 1.0) / 6.0;
+  const double log_u =
+      w0 * log_u_[k - 1] + w1 * log_u_[k] + w2 * log_u_[k + 1] + w3 * log_u_[k + 2];
+  return state(r, std::exp(log_u));
+}
+
+double MichelInflow::accretion_rate() const { return 4.0 * std::numbers::pi * flux_; }
+
+template <int D>
+PointProfile<D> michel_point_profile(const Scene& scene) {
+  const InitialState& in = scene.initial;
+  const RadialZones& z = scene.domain.zones;
+  // Particles are removed at the start of the step after they cross absorb_radius, so the flow
+  // is needed a step's travel inside it (near the singularity a step covers much of the radius).
+  const double inner = 0.1 * (z.absorb > 0.0 ? std::min(z.absorb, in.r_min) : in.r_min);
+  const auto flow = std::make_shared<const MichelInflow>(scene.gamma, in.K, in.sonic_radius,
+                                                         scene.metric.mass, inner, in.r_max);
+  return [flow](const Vec<D>& x) {
+    const double r = x.norm();
+    const MichelInflow::Radial q = flow->at(r);
+    return PointState<D>{q.N(), q.P, q.ut, Vec<D>(q.vr() * x / r)};
+  };
+}
+
+template PointProfile<2> michel_point_profile<2>(const Scene&);
+template PointProfile<3> michel_point_profile<3>(const Scene&);
+
+}  // namespace relsph::solver
