@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <system_error>
 
@@ -137,11 +138,12 @@ Scene build_scene(toml::table root, const std::string& origin,
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& origin,
-                  const std::vector<std::string>& overrides) {
-  toml::table root;
+namespace {
+
+// The TOML of a scene text, or an InputError naming the origin, line and column.
+toml::table parse_toml(const std::string& text, const std::string& origin) {
   try {
-    root = toml::parse(text, origin);
+    return toml::parse(text, origin);
   } catch (const toml::parse_error& e) {
     std::ostringstream msg;
     msg << origin << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
@@ -154,15 +156,66 @@ Scene parse_scene(const std::string& text, const std::string& origin,
     if (e.source().begin.line > 0 && !line.empty()) msg << " (in: " << line << ")";
     throw InputError(msg.str());
   }
+}
+
+std::string read_text(const std::filesystem::path& file, const std::string& why) {
+  std::ifstream in(file);
+  if (!in) throw InputError("cannot read " + why + " '" + file.string() + "'");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+// `over` onto `base`: tables merge key by key, everything else (values, arrays, arrays of
+// tables such as [[verify.max_L1]]) replaces the base's.
+void merge_into(toml::table& base, const toml::table& over) {
+  for (const auto& [key, node] : over) {
+    toml::table* inner = base[key].as_table();
+    if (inner && node.is_table()) {
+      merge_into(*inner, *node.as_table());
+    } else {
+      base.insert_or_assign(key, node);
+    }
+  }
+}
+
+// A scene file with its [scene] base resolved: the base scene (a path relative to this file's
+// directory, itself possibly based on another) with this file's tables merged over it. The
+// resolved table keeps the chain as scene.based_on (provenance) and not `base`.
+toml::table resolve_scene_file(const std::filesystem::path& file, int depth) {
+  toml::table root = parse_toml(read_text(file, "scene file"), file.string());
+  const toml::node* base = root["scene"]["base"].node();
+  if (!base) return root;
+  const std::optional<std::string> name = base->value<std::string>();
+  const std::string where = file.string() + ": key 'scene.base'";
+  if (!name || name->empty()) throw InputError(where + " must be a file name (a string)");
+  if (depth >= 8) throw InputError(where + " = '" + *name + "': more than 8 bases deep (a cycle?)");
+  if (!root["scene"]["name"].node())
+    throw InputError(where + " = '" + *name + "': a scene with a base needs its own scene.name");
+  const std::filesystem::path base_file = file.parent_path() / *name;
+  if (!std::filesystem::exists(base_file))
+    throw InputError(where + " = '" + *name + "': no such file " + base_file.string());
+  toml::table merged = resolve_scene_file(base_file, depth + 1);
+  root["scene"].as_table()->erase("base");
+  const std::string chain = merged["scene"]["based_on"].value_or(std::string());
+  merge_into(merged, root);
+  merged["scene"].as_table()->insert_or_assign(
+      "based_on", base_file.filename().string() + (chain.empty() ? "" : " <- " + chain));
+  return merged;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& origin,
+                  const std::vector<std::string>& overrides) {
+  toml::table root = parse_toml(text, origin);
+  if (root["scene"]["base"].node())
+    throw InputError(origin + ": key 'scene.base' names a file: load the scene from its file");
   return build_scene(std::move(root), origin, overrides);
 }
 
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot read scene file '" + file.string() + "'");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  Scene s = parse_scene(buf.str(), file.string(), overrides);
+  Scene s = build_scene(resolve_scene_file(file, 0), file.string(), overrides);
   s.file = file;
   return s;
 }

@@ -21,7 +21,10 @@ const Schema& scene_schema() {
                        {"energy", number()},
                        {"angular_momentum", number()}};
     Schema s;
-    s["scene"] = table({{"name", string()}, {"description", string()}});
+    s["scene"] = table({{"name", string()},
+                        {"description", string()},
+                        {"base", string()},
+                        {"based_on", string()}});
     s["provenance"] = table({{"source", string()}, {"notes", string()}});
     s["physics"] = table({{"dimension", integer()},
                           {"eos", string()},

@@ -1,6 +1,9 @@
 // Scene files (solver/scene.hpp): validation names the file, key and value; overrides.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "relsph/solver/errors.hpp"
 #include "relsph/solver/scene.hpp"
 
@@ -185,6 +188,79 @@ TEST(Scene, OverridesApplyAndUnknownOverridesFail) {
 TEST(Scene, TomlSyntaxErrorsGiveTheLine) {
   const std::string e = error_of("[scene]\nname = \n");
   EXPECT_NE(e.find("scene.toml:2"), std::string::npos) << e;
+}
+
+// A scene based on another ([scene] base): the base's tables with the file's merged over them.
+class SceneBase : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / "relsph_test_scene_base";
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    write("base.toml", kScene);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  std::string error_loading(const std::string& name) const {
+    try {
+      load_scene(dir_ / name);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(SceneBase, TheFileOverridesItsBaseKeyByKey) {
+  const auto child = write("child.toml", R"(
+[scene]
+base = "base.toml"
+name = "child"
+[time]
+cfl = 0.6
+[initial]
+left = { N = 5.0, P = 2.0 }
+[verify]
+quick = [50, 100]
+)");
+  const Scene s = load_scene(child, {"time.t_end=0.2"});
+  EXPECT_EQ(s.name, "child");
+  EXPECT_DOUBLE_EQ(s.cfl, 0.6);
+  EXPECT_DOUBLE_EQ(s.t_end, 0.2);            // an override still applies last
+  EXPECT_DOUBLE_EQ(s.gamma, 4.0 / 3.0);      // from the base
+  EXPECT_DOUBLE_EQ(s.initial.left.N, 5.0);   // an inline table merges key by key...
+  EXPECT_DOUBLE_EQ(s.initial.right.N, 1.0);  // ...beside the base's other tables
+  EXPECT_EQ(s.domain.x().lower, BoundaryKind::Frozen);
+  EXPECT_EQ(s.table()["verify"]["quick"].as_array()->size(), 2u);  // arrays replace
+  EXPECT_EQ(s.table()["scene"]["based_on"].value_or(std::string()), "base.toml");
+  EXPECT_FALSE(s.table()["scene"]["base"].node());
+  // The same scene written out in full parses to the same resolved text.
+  EXPECT_EQ(parse_scene(s.text, "resolved.toml", {"time.t_end=0.2"}).text, s.text);
+  // A base of a base.
+  write("grandchild.toml", "[scene]\nbase = \"child.toml\"\nname = \"g\"\n[time]\ncfl = 0.9\n");
+  const Scene g = load_scene(dir_ / "grandchild.toml");
+  EXPECT_DOUBLE_EQ(g.cfl, 0.9);
+  EXPECT_DOUBLE_EQ(g.initial.left.N, 5.0);
+  EXPECT_EQ(g.table()["scene"]["based_on"].value_or(std::string()), "child.toml <- base.toml");
+}
+
+TEST_F(SceneBase, BadBasesAreErrorsNamingTheFileAndKey) {
+  write("missing.toml", "[scene]\nbase = \"nowhere.toml\"\nname = \"m\"\n");
+  EXPECT_NE(error_loading("missing.toml").find("scene.base' = 'nowhere.toml': no such file"),
+            std::string::npos);
+  write("unnamed.toml", "[scene]\nbase = \"base.toml\"\n");
+  EXPECT_NE(error_loading("unnamed.toml").find("needs its own scene.name"), std::string::npos);
+  write("a.toml", "[scene]\nbase = \"b.toml\"\nname = \"a\"\n");
+  write("b.toml", "[scene]\nbase = \"a.toml\"\nname = \"b\"\n");
+  EXPECT_NE(error_loading("a.toml").find("more than 8 bases deep"), std::string::npos);
+  write("number.toml", "[scene]\nbase = 3\nname = \"n\"\n");
+  EXPECT_NE(error_loading("number.toml").find("must be a file name"), std::string::npos);
+  EXPECT_NE(error_of("[scene]\nbase = \"base.toml\"\nname = \"t\"\n").find("load the scene"),
+            std::string::npos);
 }
 
 }  // namespace
