@@ -45,6 +45,7 @@ OWN_KEYS = {
     "vortex": {"rho_ref", "K", "strength", "boost", "centre"},
     "noh": {"N", "P", "v", "geometry"},
     "stationary": {"rho_ref", "K", "ux"},
+    "michel": {"K", "sonic_radius", "r_min", "r_max"},
     "test_particle": {"type", "particles", "position", "velocity"},
 }
 PLACEMENT_KEYS = {"type", "particles", "placement", "lattice", "waves", "rows", "nu_exponent", "jitter",
@@ -54,7 +55,7 @@ FOREIGN_VALUES = {
     "inside": 3.0, "outside": 1.5, "x_lo": 0.2, "x_hi": 0.6, "N": 1.25, "lorentz": 5.0, "rho_ref": 1.5,
     "p_ref": 0.75, "v_max": 0.3, "K": 50.0, "alpha": 0.5, "L": 0.2, "strength": 4.0, "geometry": "spherical",
     "ux": 0.125, "placement": "uniform", "jitter": 0.01, "seed": 7, "thermal": "entropy",
-    "nu_exponent": 0.25,
+    "nu_exponent": 0.25, "sonic_radius": 6.0, "r_min": 3.0, "r_max": 15.0,
 }
 METRIC_KEYS = {"gauge_wave": {"amplitude": 0.05, "wavelength": 1.0},
                "static_lapse": {"lapse_amplitude": 0.05, "radial_amplitude": 0.1},
@@ -147,12 +148,29 @@ def control(doc):
     return d
 
 
+def merge(base, over):
+    """relsph's [scene] base rule: tables merge key by key, values and arrays replace."""
+    for k, v in over.items():
+        if isinstance(v, dict) and isinstance(base.get(k), dict):
+            merge(base[k], v)
+        else:
+            base[k] = v
+
+
+def resolved(path):
+    """A scene file with its base merged in (the mutated copies are written elsewhere)."""
+    with open(path, "rb") as fh:
+        doc = tomllib.load(fh)
+    base = doc.get("scene", {}).pop("base", None)
+    if base is None:
+        return doc
+    merged = resolved(path.parent / base)
+    merge(merged, doc)
+    return merged
+
+
 def load_scenes():
-    scenes = {}
-    for f in sorted(SCENE_DIR.glob("*.toml")):
-        with open(f, "rb") as fh:
-            scenes[f.stem] = control(tomllib.load(fh))
-    return scenes
+    return {f.stem: control(resolved(f)) for f in sorted(SCENE_DIR.glob("*.toml"))}
 
 
 SCENES = load_scenes()
@@ -302,6 +320,8 @@ def generate():
         "stationary": [("initial.rho_ref", 0.0), ("initial.K", -1.0)],
         "vortex": [("initial.boost", [0.8, 0.8]), ("initial.rho_ref", -1.0), ("initial.K", 0.0)],
         "noh": [("initial.v", 1.0), ("initial.v", 0.0), ("initial.N", 0.0), ("initial.P", -1.0)],
+        "michel": [("initial.K", 0.0), ("initial.K", -1.0), ("initial.sonic_radius", 0.0),
+                   ("initial.r_min", -1.0)],
         "test_particle": [("initial.velocity", None)],
     }
     for scene in names:

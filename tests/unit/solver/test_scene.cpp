@@ -194,7 +194,10 @@ TEST(Scene, TomlSyntaxErrorsGiveTheLine) {
 class SceneBase : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / "relsph_test_scene_base";
+    // One directory per test: ctest runs the tests of this fixture in parallel.
+    dir_ = std::filesystem::temp_directory_path() /
+           ("relsph_test_scene_base_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     write("base.toml", kScene);
