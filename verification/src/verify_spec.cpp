@@ -99,6 +99,23 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
     for (const auto& [k, val] : *t)
       s.time_to_error[std::string(k.str())] = val.value<double>().value();
   }
+  // A bound, order or time to error on a field the harness does not measure would never be
+  // checked (the schema admits every field name of every reference): refuse it here.
+  std::vector<std::string> measured =
+      trajectory ? std::vector<std::string>{"x", "r"} : all_fields();
+  if (!trajectory && scene.dimension > 1 && !is_point_reference(s.reference))
+    measured.push_back("vt");
+  const auto check_measured = [&](const std::string& key, const std::string& field) {
+    if (std::find(measured.begin(), measured.end(), field) != measured.end()) return;
+    std::string known;
+    for (const auto& f : measured) known += (known.empty() ? "" : ", ") + f;
+    fail(key, "field '" + field + "' is not measured for reference = '" + s.reference + "' in " +
+                  std::to_string(scene.dimension) + "-D (measured: " + known + ")");
+  };
+  for (const L1Bound& b : s.max_l1)
+    for (const auto& [f, limit] : b.max) check_measured("max_L1." + f, f);
+  for (const auto& [f, limit] : s.min_order) check_measured("min_order." + f, f);
+  for (const auto& [f, target] : s.time_to_error) check_measured("time_to_error." + f, f);
   if (const toml::table* t = (*v)["max_drift"].as_table()) {
     for (const auto& [k, val] : *t) s.max_drift[std::string(k.str())] = val.value<double>().value();
     if (s.max_drift.contains("angular_momentum") &&

@@ -70,6 +70,16 @@ TEST(VerifySpec, BadGatesNameTheFileAndKey) {
   // The base scene expects "rejected_steps" to fail but bounds no such counter.
   const std::string undeclared = error_of("");
   EXPECT_NE(undeclared.find("verify.expect_failure"), std::string::npos) << undeclared;
+  // Fields the schema knows but this reference does not measure would never be checked.
+  for (const char* gate :
+       {"[[verify.max_L1]]\nparticles = 400\nu = 0.1\n", "[verify.min_order]\neps = 1.0\n",
+        "[verify.time_to_error]\nx = 0.01\n", "[verify.min_order]\nvt = 1.0\n"}) {
+    const std::string e =
+        error_of(std::string(gate) + "[verify.max_counters]\nrejected_steps = 0\n");
+    EXPECT_NE(e.find("is not measured for reference = 'wall_shock' in 1-D"), std::string::npos)
+        << e;
+    EXPECT_NE(e.find("scene.toml"), std::string::npos) << e;
+  }
   const std::string unknown = error_of("[verify.max_counters]\nfloors = 1\n");
   EXPECT_NE(unknown.find("floors"), std::string::npos) << unknown;
   // The angular momentum is measured for the boosted vortex only.
