@@ -12,6 +12,8 @@
 #include "relsph/solver/errors.hpp"
 #include "relsph/solver/run.hpp"
 #include "relsph/solver/scene.hpp"
+#include "relsph/solver/toml_schema.hpp"
+#include "relsph/verification/verify_spec.hpp"
 
 namespace relsph::app {
 
@@ -37,6 +39,10 @@ void run(const RunCommandOptions& o) {
   solver::Scene scene;
   try {
     scene = solver::load_scene(o.scene, o.overrides);
+    // The run does not read [verify], but a key there that the harness does not know is still
+    // an error of the file (the solver's schema holds the section as an opaque table).
+    if (const toml::table* v = scene.table()["verify"].as_table())
+      solver::schema::validate(*v, verification::verify_schema(), "verify", scene.origin);
   } catch (const solver::InputError& e) {
     throw UsageError(e.what());
   }

@@ -15,6 +15,7 @@ add_library(relsph_verification
   src/score.cpp
   src/score_input.cpp
   src/shard.cpp
+  src/verify_schema.cpp
   src/verify_spec.cpp)
 add_library(relsph::verification ALIAS relsph_verification)
 target_include_directories(relsph_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

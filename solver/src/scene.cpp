@@ -127,7 +127,10 @@ Scene build_scene(toml::table root, const std::string& origin,
     require(in.x0 > s.line.min && in.x0 < s.line.max, r, "initial.x0",
             "must lie inside the profile line [0, period) of initial.waves");
   }
-  s.reference = r.string("verify.reference", "");
+  // [verify] is opaque here (its schema is the harness's): a reference that is not a string is
+  // left for that schema to name.
+  if (const toml::node* ref = r.find("verify.reference"); ref && ref->is_string())
+    s.reference = r.string("verify.reference", "");
 
   std::ostringstream text;
   text << root;

@@ -1,7 +1,7 @@
 #pragma once
-// Internal to the scene reader (scene*.cpp): a schema of TOML keys, its validator, the
-// "section.key=value" overrides, and typed access that names the file, key and value in every
-// error.
+// Internal to the scene reader (scene*.cpp): the scene's schema (toml_schema.hpp has the schema
+// types, the validator and the "section.key=value" overrides), and typed access that names the
+// file, key and value in every error.
 #include <toml++/toml.h>
 
 #include <charconv>
@@ -14,52 +14,27 @@
 
 #include "relsph/solver/errors.hpp"
 #include "relsph/solver/scene.hpp"
+#include "relsph/solver/toml_schema.hpp"
 
 namespace relsph::solver::scene_detail {
 
-enum class Kind {
-  Number,
-  Integer,
-  String,
-  Boolean,
-  NumberOrFraction,
-  NumberArray,
-  IntegerArray,
-  StringArray,
-  Table,
-  TableArray
-};
-
-struct Key;
-using Schema = std::map<std::string, Key>;
-struct Key {
-  Kind kind;
-  std::shared_ptr<Schema> sub;  // for Table / TableArray
-};
-
-inline Key number() { return {Kind::Number, nullptr}; }
-inline Key integer() { return {Kind::Integer, nullptr}; }
-inline Key string() { return {Kind::String, nullptr}; }
-inline Key boolean() { return {Kind::Boolean, nullptr}; }
-inline Key table(Schema s) { return {Kind::Table, std::make_shared<Schema>(std::move(s))}; }
-inline Key table_array(Schema s) {
-  return {Kind::TableArray, std::make_shared<Schema>(std::move(s))};
-}
+using schema::boolean;
+using schema::integer;
+using schema::Key;
+using schema::Kind;
+using schema::number;
+using schema::opaque;
+using schema::Schema;
+using schema::string;
+using schema::table;
+using schema::table_array;
 
 /// Every key a scene file may hold (scene_schema.cpp).
 const Schema& scene_schema();
 
-/// A node as the file spells it, for error messages.
-std::string render(const toml::node& node);
-
-/// Refuses a key the schema does not know, a value of the wrong kind, NaN and infinities.
-void validate(const toml::table& t, const Schema& schema, const std::string& prefix,
-              const std::string& origin);
-
-/// Applies "section.key=value" to root (the value read as TOML, or else as a bare string); the
-/// key must be in the schema.
-void apply_override(toml::table& root, const std::string& spec, const std::string& origin,
-                    const Schema& schema);
+using schema::apply_override;
+using schema::render;
+using schema::validate;
 
 class Reader {
  public:

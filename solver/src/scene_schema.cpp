@@ -11,15 +11,6 @@ const Schema& scene_schema() {
                       {"vt", number()},
                       {"perturbation_amplitude", number()},
                       {"perturbation_wavenumber", number()}};
-    const Schema fields{{"N", number()},   {"n", number()}, {"v", number()},
-                        {"vt", number()},  {"P", number()}, {"u", number()},
-                        {"eps", number()}, {"x", number()}, {"r", number()}};
-    Schema bound = fields;
-    bound["particles"] = integer();
-    const Schema drift{{"baryons", number()},
-                       {"momentum", number()},
-                       {"energy", number()},
-                       {"angular_momentum", number()}};
     Schema s;
     s["scene"] = table({{"name", string()},
                         {"description", string()},
@@ -125,36 +116,8 @@ const Schema& scene_schema() {
                          {"radial_amplitude", number()},
                          {"mass", number()},
                          {"spin", number()}});
-    s["verify"] = table({{"reference", string()},
-                         {"fields", {Kind::StringArray, nullptr}},
-                         {"average", string()},
-                         {"region", {Kind::NumberArray, nullptr}},
-                         {"quick", {Kind::IntegerArray, nullptr}},
-                         {"full", {Kind::IntegerArray, nullptr}},
-                         {"max_L1", table_array(bound)},
-                         {"min_order", table(fields)},
-                         {"time_to_error", table(fields)},
-                         {"max_drift", table(drift)},
-                         {"regression_tolerance", number()},
-                         {"expect_failure", string()},
-                         {"bit_stable", boolean()},
-                         {"front", table_array({{"name", string()},
-                                                {"field", string()},
-                                                {"window", {Kind::NumberArray, nullptr}},
-                                                {"max_offset", number()},
-                                                {"at_particles", integer()}})},
-                         {"max_counters", table({{"cold_floor", integer()},
-                                                 {"rejected_steps", integer()},
-                                                 {"admissibility_limited_steps", integer()},
-                                                 {"density_iterations", integer()},
-                                                 {"recovery_iterations", integer()},
-                                                 {"resorts", integer()}})},
-                         {"plateau", table_array({{"field", string()},
-                                                  {"region", {Kind::NumberArray, nullptr}},
-                                                  {"max_relative", number()},
-                                                  {"at_particles", integer()}})},
-                         {"notes", string()},
-                         {"zoom", {Kind::NumberArray, nullptr}}});
+    // [verify] is the harness's: its keys are checked by verification/src/verify_schema.cpp.
+    s["verify"] = opaque();
     return s;
   }();
   return schema;

@@ -1,11 +1,14 @@
-// The scene schema's validator and overrides (scene_internal.hpp).
+// The schema validator and overrides (toml_schema.hpp).
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 
-#include "scene_internal.hpp"
+#include "relsph/solver/errors.hpp"
+#include "relsph/solver/toml_schema.hpp"
 
-namespace relsph::solver::scene_detail {
+namespace relsph::solver::schema {
 
 namespace {
 
@@ -31,6 +34,8 @@ const char* kind_name(Kind k) {
       return "a table";
     case Kind::TableArray:
       return "an array of tables";
+    case Kind::Opaque:
+      return "a table";
   }
   return "?";
 }
@@ -65,6 +70,8 @@ bool matches(const toml::node& node, Kind kind) {
       return node.is_table();
     case Kind::TableArray:
       return node.is_array_of_tables();
+    case Kind::Opaque:
+      return node.is_table();
   }
   return false;
 }
@@ -87,6 +94,7 @@ const Key* schema_key(const Schema& schema, const std::vector<std::string>& path
     const auto it = s->find(path[i]);
     if (it == s->end()) return nullptr;
     key = &it->second;
+    if (key->kind == Kind::Opaque) return key;  // its own schema checks the rest
     if (i + 1 < path.size()) {
       if (key->kind != Kind::Table) return nullptr;
       s = key->sub.get();
@@ -181,4 +189,4 @@ void apply_override(toml::table& root, const std::string& spec, const std::strin
   t->insert_or_assign(path.back(), *parsed.get("value"));
 }
 
-}  // namespace relsph::solver::scene_detail
+}  // namespace relsph::solver::schema

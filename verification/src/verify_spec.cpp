@@ -28,6 +28,7 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
   };
   const toml::table* v = root["verify"].as_table();
   if (!v) throw solver::InputError(origin + ": the scene has no [verify] block");
+  solver::schema::validate(*v, verify_schema(), "verify", origin);
   VerifySpec s;
   s.reference = (*v)["reference"].value_or(std::string());
   const std::vector<std::string> refs{"riemann",        "advection", "wall_shock", "simple_wave",

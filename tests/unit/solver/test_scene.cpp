@@ -66,7 +66,17 @@ TEST(Scene, NonFiniteNumbersAreErrors) {
   const std::string e =
       error_of(kScene, {"dissipation.K_max=inf"});  // unbounded key, still refused
   EXPECT_NE(e.find("dissipation.K_max"), std::string::npos) << e;
-  EXPECT_NE(error_of(kScene, {"verify.full=[100, nan]"}).find("verify.full"), std::string::npos);
+}
+
+// [verify] is the harness's section: the scene reader holds it as an opaque table, and
+// verification's schema checks its keys (test_verify_spec.cpp).
+TEST(Scene, TheVerifySectionIsLeftToTheHarness) {
+  const Scene s = parse_scene(kScene, "scene.toml", {"verify.anything=[1, 2]"});
+  EXPECT_EQ(s.table()["verify"]["anything"].as_array()->size(), 2u);
+  EXPECT_EQ(s.reference, "riemann");
+  const std::string text(kScene);
+  const std::string e = error_of("verify = 3\n" + text.substr(0, text.find("[verify]")));
+  EXPECT_NE(e.find("key 'verify' = 3 must be a table"), std::string::npos) << e;
 }
 
 TEST(Scene, FractionsAreParsedWhole) {

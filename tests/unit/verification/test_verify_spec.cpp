@@ -80,6 +80,21 @@ TEST(VerifySpec, BadGatesNameTheFileAndKey) {
         << e;
     EXPECT_NE(e.find("scene.toml"), std::string::npos) << e;
   }
+  // The [verify] schema (verify_schema.cpp): unknown keys, wrong kinds and NaN, named.
+  const auto error_with = [](const std::string& override_spec) -> std::string {
+    try {
+      read_verify_spec(solver::parse_scene(kScene, "scene.toml", {override_spec}));
+    } catch (const solver::InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string nan = error_with("verify.region=[0.1, nan]");
+  EXPECT_NE(nan.find("key 'verify.region'"), std::string::npos) << nan;
+  EXPECT_NE(nan.find("must be finite"), std::string::npos) << nan;
+  EXPECT_NE(error_with("verify.bogus=1").find("unknown key 'verify.bogus' = 1"), std::string::npos);
+  EXPECT_NE(error_with("verify.quick=\"4\"").find("must be an array of integers"),
+            std::string::npos);
   const std::string unknown = error_of("[verify.max_counters]\nfloors = 1\n");
   EXPECT_NE(unknown.find("floors"), std::string::npos) << unknown;
   // The angular momentum is measured for the boosted vortex only.

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "relsph/solver/scene.hpp"
+#include "relsph/solver/toml_schema.hpp"
 
 namespace relsph::verification {
 
@@ -64,7 +65,11 @@ struct VerifySpec {
   }
 };
 
-/// Reads and checks the [verify] block (errors name the scene file and key).
+/// Reads and checks the [verify] block against verify_schema() and the scene (errors name the
+/// scene file and key).
 VerifySpec read_verify_spec(const solver::Scene& scene);
+
+/// Every key a [verify] block may hold (verify_schema.cpp).
+const solver::schema::Schema& verify_schema();
 
 }  // namespace relsph::verification
