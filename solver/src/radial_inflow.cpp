@@ -74,7 +74,7 @@ MichelInflow::Radial MichelInflow::solve(double r) const {
   double hi = kLogUMax;
   const double f = 1.0 - 2.0 * mass_ / r;
   if (std::abs(r - r_c_) <= 1e-13 * r_c_) return state(r, std::sqrt(0.5 * mass_ / r_c_));
-  if (f <= 0.0) {
+  if (f < 0.0) {
     // Inside the horizon G increases with u from u^2 = -f (where G = -B): one root.
     lo = 0.5 * std::log(-f) + 1e-15;
   } else {

@@ -21,7 +21,13 @@ using namespace scene_detail;
 
 Scene build_scene(toml::table root, const std::string& origin,
                   const std::vector<std::string>& overrides) {
-  for (const auto& o : overrides) apply_override(root, o, origin, scene_schema());
+  for (const auto& o : overrides) {
+    // The base is resolved when the file is read, before any override.
+    if (o.rfind("scene.base=", 0) == 0 || o.rfind("scene.based_on=", 0) == 0)
+      throw InputError(origin + ": override '" + o +
+                       "': a scene's base is part of its file and cannot be overridden");
+    apply_override(root, o, origin, scene_schema());
+  }
   validate(root, scene_schema(), "", origin);
   const Reader r(root, origin);
   Scene s;
@@ -108,9 +114,10 @@ Scene build_scene(toml::table root, const std::string& origin,
   require(zones.inner >= 0.0 && std::isfinite(zones.inner), r, "domain.inner_radius",
           "must be finite and >= 0");
   require(zones.outer > zones.inner, r, "domain.outer_radius", "must exceed domain.inner_radius");
-  require(zones.absorb >= 0.0 && zones.absorb <= zones.inner, r, "domain.absorb_radius",
-          "must lie in [0, domain.inner_radius] (particles are removed inside the inner driven "
-          "layer)");
+  require(zones.absorb == 0.0 || (zones.absorb > 0.0 && zones.absorb < zones.inner), r,
+          "domain.absorb_radius",
+          "must be 0 or lie in (0, domain.inner_radius) (particles are removed inside the inner "
+          "driven layer)");
 
   read_initial(s, r);
   read_metric(s, r);
@@ -187,6 +194,8 @@ void merge_into(toml::table& base, const toml::table& over) {
 // resolved table keeps the chain as scene.based_on (provenance) and not `base`.
 toml::table resolve_scene_file(const std::filesystem::path& file, int depth) {
   toml::table root = parse_toml(read_text(file, "scene file"), file.string());
+  // Each file is checked on its own, so that an error names the file that holds it.
+  schema::validate(root, scene_detail::scene_schema(), "", file.string());
   const toml::node* base = root["scene"]["base"].node();
   if (!base) return root;
   const std::optional<std::string> name = base->value<std::string>();
@@ -196,14 +205,15 @@ toml::table resolve_scene_file(const std::filesystem::path& file, int depth) {
   if (!root["scene"]["name"].node())
     throw InputError(where + " = '" + *name + "': a scene with a base needs its own scene.name");
   const std::filesystem::path base_file = file.parent_path() / *name;
-  if (!std::filesystem::exists(base_file))
+  if (!std::filesystem::is_regular_file(base_file))
     throw InputError(where + " = '" + *name + "': no such file " + base_file.string());
   toml::table merged = resolve_scene_file(base_file, depth + 1);
   root["scene"].as_table()->erase("base");
   const std::string chain = merged["scene"]["based_on"].value_or(std::string());
   merge_into(merged, root);
-  merged["scene"].as_table()->insert_or_assign(
-      "based_on", base_file.filename().string() + (chain.empty() ? "" : " <- " + chain));
+  // The chain as each file names its base (paths relative to the naming file).
+  merged["scene"].as_table()->insert_or_assign("based_on",
+                                               *name + (chain.empty() ? "" : " <- " + chain));
   return merged;
 }
 

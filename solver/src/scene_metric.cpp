@@ -88,6 +88,24 @@ void read_metric(Scene& s, const Reader& r) {
     // Particles are placed outside the horizon, where the flow starts; inside it they fall on.
     require(in.r_min > 2.0 * m.mass, r, "initial.r_min",
             "must lie outside the horizon r = 2M = " + std::to_string(2.0 * m.mass));
+    // A transonic solution needs T_c > 0: r_c > (n + 3) M / 2, n = 1/(Gamma - 1); the resolution
+    // is set at r_c, among the shells.
+    const double least = 0.5 * (1.0 / (s.gamma - 1.0) + 3.0) * m.mass;
+    require(in.sonic_radius > least, r, "initial.sonic_radius",
+            "has no transonic flow: it must exceed (1/(Gamma - 1) + 3) M / 2 = " +
+                std::to_string(least));
+    require(in.sonic_radius > in.r_min && in.sonic_radius < in.r_max, r, "initial.sonic_radius",
+            "must lie between initial.r_min and initial.r_max (the resolution is set there)");
+    // The boundaries of the inflow: an inner driven layer above an absorbing radius, and an
+    // outer reservoir inside the shells.
+    const RadialZones& z = s.domain.zones;
+    require(z.inner > 0.0, r, "domain.inner_radius",
+            "is required for a Michel inflow (the inner driven layer)");
+    require(z.absorb > 0.0, r, "domain.absorb_radius",
+            "is required for a Michel inflow: particles falling on must be removed");
+    require(std::isfinite(z.outer) && z.outer < in.r_max, r, "domain.outer_radius",
+            "is required for a Michel inflow and must lie inside initial.r_max (the shells "
+            "beyond it are the reservoir)");
   }
   if (in.type == "stationary") {
     require(s.eos == "ideal", r, "physics.eos",

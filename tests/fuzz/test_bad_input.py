@@ -143,7 +143,8 @@ def control(doc):
             initial["particles"] = min(quick)
         if d["physics"].get("dimension", 1) == 1:
             initial["particles"] = min(initial["particles"], 64)
-        d["time"]["t_end"] = d["time"]["t_end"] * 0.05
+        # 3-D Michel runs hold ~10^4 particles even at their least rung: one short step.
+        d["time"]["t_end"] = d["time"]["t_end"] * (0.01 if initial["type"] == "michel" else 0.05)
         d["time"].pop("snapshots", None)
     return d
 

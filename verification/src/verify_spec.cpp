@@ -54,8 +54,8 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
       continue;
     }
     if (std::find(all_fields().begin(), all_fields().end(), f) == all_fields().end() &&
-        !(f == "vt" && scene.dimension > 1)) {
-      fail("fields", "unknown field '" + f + "' (known: N, n, v, P; vt in 2-D/3-D)");
+        !(f == "vt" && scene.dimension > 1 && !is_point_reference(s.reference))) {
+      fail("fields", "unknown field '" + f + "' (known: N, n, v, P; vt in 2-D/3-D planar scenes)");
     }
   }
   s.average = (*v)["average"].value_or(std::string("auto"));
@@ -178,6 +178,18 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
       s.fronts.push_back(c);
     }
   }
+  // References evaluated at points measure N, n and P as scalars and v as the vector error, and
+  // have no planar profile: a front, or a plateau of a velocity, would not be checked.
+  if (is_point_reference(s.reference)) {
+    if (!s.fronts.empty())
+      fail("front", "front positions are found along a planar profile; reference = '" +
+                        s.reference + "' is evaluated at points");
+    for (const PlateauCheck& c : s.plateaus) {
+      if (c.field == "v" || c.field == "vt")
+        fail("plateau", "field '" + c.field + "': at points a plateau takes N, n or P" +
+                            std::string(s.reference == "michel" ? " (or mdot)" : ""));
+    }
+  }
   if (const toml::table* t = (*v)["max_counters"].as_table()) {
     for (const auto& [k, val] : *t) {
       const std::string key(k.str());
@@ -190,7 +202,7 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
   if (!s.expect_failure.empty()) {
     // It must name a gate this scene declares: a bounded counter, or a kind of gate.
     bool declared = s.max_counters.count(s.expect_failure) > 0;
-    for (const std::string prefix : {"L1(", "order(", "mean ", "drift of "}) {
+    for (const std::string prefix : {"L1(", "order(", "mean ", "drift of ", "accretion rate"}) {
       declared = declared || s.expect_failure.rfind(prefix, 0) == 0;
     }
     for (const FrontCheck& c : s.fronts)
@@ -200,7 +212,7 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
            "'" + s.expect_failure +
                "' names no gate of this scene (a counter of "
                "[verify.max_counters], a front name, or a prefix such as 'L1(', 'order(', "
-               "'mean ', 'drift of ')");
+               "'mean ', 'drift of ', 'accretion rate')");
     }
   }
   s.regression_tolerance = (*v)["regression_tolerance"].value_or(0.05);

@@ -139,6 +139,40 @@ TEST(RadialZones, DrivenParticlesCarryTheExactStateAndAbsorbedOnesAreCounted) {
   }
   EXPECT_GT(driven, 0);
   EXPECT_EQ(ids.size(), t.count);  // removal neither duplicates nor loses an id
+  // Against the placement (ids in order): the reservoir far out has stayed driven and moved
+  // inwards along its stream lines, and some of its particles have entered as SPH particles.
+  const ParticleSet<3> start = place_particles<3>(scene, make_profile(scene, 6), 6);
+  long entered = 0;
+  long followed = 0;
+  for (std::size_t i = 0; i < t.count; ++i) {
+    const auto k = static_cast<std::size_t>(t.id[i]);
+    const Vec<3> x(t.x[3 * i], t.x[3 * i + 1], t.x[3 * i + 2]);
+    const double r0 = start.x[k].norm();
+    if (r0 > 13.0 && !t.frozen[i]) ++entered;
+    if (r0 > 16.0) {
+      ++followed;
+      EXPECT_TRUE(t.frozen[i]);
+      EXPECT_LT((x / x.norm() - start.x[k] / r0).norm(), 1e-13) << "particle " << t.id[i];
+      EXPECT_LT(x.norm(), r0);
+    }
+  }
+  EXPECT_GT(entered, 0);
+  EXPECT_GT(followed, 0);
+}
+
+TEST(RadialZones, LongStepsCarryDrivenParticlesPastTheAbsorbingRadiusHarmlessly) {
+  // At C_cfl = 1.2 a step carries the innermost driven particles far inside the absorbing
+  // radius, near the singularity: they are left as they were until the next step removes them.
+  for (const char* absorb : {"domain.absorb_radius=1.8", "domain.absorb_radius=0.3"}) {
+    const Scene scene = load_scene(kScene, {"time.cfl=1.2", absorb});
+    RunOptions o;
+    o.particles = 6;
+    o.step_limit = 6;
+    o.threads = 2;
+    const RunResult r = run_scene(scene, o);
+    EXPECT_GT(r.counters.absorbed, 0) << absorb;
+    EXPECT_EQ(r.steps, 6) << absorb;
+  }
 }
 
 TEST(RadialZones, AnExhaustedReservoirStopsTheRun) {
@@ -182,8 +216,16 @@ TEST(RadialZones, SceneKeysAreChecked) {
   EXPECT_NE(error_of({"initial.sonic_radius=-1.0"}).find("initial.sonic_radius"),
             std::string::npos);
   // No transonic flow for a sonic radius inside (m + 3) M / 2 = 3 M (Gamma = 4/3).
-  const Scene tight = load_scene(kScene, {"initial.sonic_radius=2.9"});
-  EXPECT_THROW(michel_point_profile<3>(tight), InputError);
+  EXPECT_NE(error_of({"initial.sonic_radius=2.9"}).find("initial.sonic_radius"), std::string::npos);
+  EXPECT_NE(error_of({"initial.sonic_radius=30.0"}).find("initial.sonic_radius"),
+            std::string::npos);
+  // The inflow's boundaries: an inner layer, an absorbing radius inside it, a reservoir.
+  EXPECT_NE(error_of({"domain.inner_radius=0.0", "domain.absorb_radius=0.0"})
+                .find("key 'domain.inner_radius' = 0"),
+            std::string::npos);
+  EXPECT_NE(error_of({"domain.absorb_radius=0.0"}).find("domain.absorb_radius"), std::string::npos);
+  EXPECT_NE(error_of({"domain.absorb_radius=5.5"}).find("domain.absorb_radius"), std::string::npos);
+  EXPECT_NE(error_of({"domain.outer_radius=24.0"}).find("domain.outer_radius"), std::string::npos);
 }
 
 TEST(RadialZones, ZonesNeedARadialInflow) {

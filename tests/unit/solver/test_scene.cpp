@@ -1,5 +1,6 @@
 // Scene files (solver/scene.hpp): validation names the file, key and value; overrides.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -206,7 +207,7 @@ class SceneBase : public ::testing::Test {
   void SetUp() override {
     // One directory per test: ctest runs the tests of this fixture in parallel.
     dir_ = std::filesystem::temp_directory_path() /
-           ("relsph_test_scene_base_" +
+           ("relsph_test_scene_base_" + std::to_string(::getpid()) + "_" +
             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
@@ -259,6 +260,12 @@ quick = [50, 100]
   EXPECT_DOUBLE_EQ(g.cfl, 0.9);
   EXPECT_DOUBLE_EQ(g.initial.left.N, 5.0);
   EXPECT_EQ(g.table()["scene"]["based_on"].value_or(std::string()), "child.toml <- base.toml");
+  // A base in another directory: the chain keeps the path as the file names it.
+  std::filesystem::create_directories(dir_ / "sub");
+  write("sub/mid.toml", "[scene]\nbase = \"../base.toml\"\nname = \"m\"\n");
+  write("top.toml", "[scene]\nbase = \"sub/mid.toml\"\nname = \"top\"\n");
+  EXPECT_EQ(load_scene(dir_ / "top.toml").table()["scene"]["based_on"].value_or(std::string()),
+            "sub/mid.toml <- ../base.toml");
 }
 
 TEST_F(SceneBase, BadBasesAreErrorsNamingTheFileAndKey) {
@@ -270,8 +277,25 @@ TEST_F(SceneBase, BadBasesAreErrorsNamingTheFileAndKey) {
   write("a.toml", "[scene]\nbase = \"b.toml\"\nname = \"a\"\n");
   write("b.toml", "[scene]\nbase = \"a.toml\"\nname = \"b\"\n");
   EXPECT_NE(error_loading("a.toml").find("more than 8 bases deep"), std::string::npos);
+  // An error in a base names the base.
+  write("typo.toml", "[scene]\nname = \"t\"\n[physics]\nbogus = 1\n");
+  write("on_typo.toml", "[scene]\nbase = \"typo.toml\"\nname = \"o\"\n");
+  const std::string typo = error_loading("on_typo.toml");
+  EXPECT_NE(typo.find("typo.toml: unknown key 'physics.bogus'"), std::string::npos) << typo;
+  // A directory is no base; the base is not an override.
+  std::filesystem::create_directories(dir_ / "folder.toml");
+  write("on_folder.toml", "[scene]\nbase = \"folder.toml\"\nname = \"f\"\n");
+  EXPECT_NE(error_loading("on_folder.toml").find("no such file"), std::string::npos);
+  write("plain.toml", "[scene]\nbase = \"base.toml\"\nname = \"p\"\n");
+  try {
+    load_scene(dir_ / "plain.toml", {"scene.base=other.toml"});
+    ADD_FAILURE() << "an override of scene.base was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be overridden"), std::string::npos) << e.what();
+  }
   write("number.toml", "[scene]\nbase = 3\nname = \"n\"\n");
-  EXPECT_NE(error_loading("number.toml").find("must be a file name"), std::string::npos);
+  EXPECT_NE(error_loading("number.toml").find("key 'scene.base' = 3 must be a string"),
+            std::string::npos);
   EXPECT_NE(error_of("[scene]\nbase = \"base.toml\"\nname = \"t\"\n").find("load the scene"),
             std::string::npos);
 }

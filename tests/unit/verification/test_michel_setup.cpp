@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "relsph/exact/michel.hpp"
 #include "relsph/solver/radial_inflow.hpp"
@@ -19,10 +20,12 @@ TEST(MichelSetUp, TheSolversFlowIsTheOraclesOnBothBranches) {
     const exact::MichelAccretion oracle(gamma, 8.0, 1.0, 1.0);
     const solver::MichelInflow flow(gamma, 1.0, 8.0, 1.0, 0.2, 40.0);
     EXPECT_NEAR(flow.accretion_rate() / oracle.accretion_rate(), 1.0, 1e-13);
-    for (double r = 0.25; r < 40.0; r *= 1.037) {
+    std::vector<double> radii{2.0, 7.95, 7.99, 7.999, 8.0, 8.001, 8.01, 8.05};  // horizon, r_c
+    for (double r = 0.25; r < 40.0; r *= 1.037) radii.push_back(r);
+    for (const double r : radii) {
       const exact::MichelState q = oracle.at(r);
-      // Where the two roots merge (the sonic point) both solves lose half their digits.
-      const double tol_solve = std::abs(r - 8.0) < 0.05 ? 1e-7 : 1e-11;
+      // Where the two roots merge (the sonic point) both solves lose digits.
+      const double tol_solve = std::abs(r - 8.0) < 0.05 ? 1e-9 : 1e-11;
       const double tol_table = std::max(tol_solve, 1e-10);
       const solver::MichelInflow::Radial s = flow.solve(r);
       const solver::MichelInflow::Radial t = flow.at(r);
@@ -40,25 +43,42 @@ TEST(MichelSetUp, TheAccretionRateCheckMeasuresTheRadialFlux) {
   const solver::Scene scene =
       solver::load_scene(std::string(RELSPH_SCENE_DIR) + "/michel_accretion_3d.toml");
   const std::unique_ptr<PointReference> ref = make_point_reference(scene);
-  // The exact state on a few particles along a ray and off it; 1 % more inflow speed gives a
-  // 1 % larger rate, and particles outside the region or frozen do not count.
+  // Particles along a ray and off it, with N and v off the exact state by different amounts at
+  // different radii (a dropped r^2, N or volume weight gives another number), one frozen and one
+  // outside the region (neither counts), and one with a velocity across the radius as well.
   solver::ParticleTable t;
   t.dimension = 3;
-  const double xs[4][3] = {{7.0, 0.0, 0.0}, {0.0, -9.0, 1.0}, {3.0, 4.0, 5.0}, {20.0, 0.0, 0.0}};
-  for (int k = 0; k < 4; ++k) {
+  const double xs[5][3] = {
+      {7.0, 0.0, 0.0}, {0.0, -9.0, 1.0}, {3.0, 4.0, 5.0}, {20.0, 0.0, 0.0}, {0.0, 0.0, 11.5}};
+  const double dN[5] = {0.02, -0.01, 0.5, 0.5, 0.0};
+  const double dv[5] = {0.0, 0.03, 0.5, 0.5, -0.02};
+  double measured = 0.0;  // over the counted particles: sum of V r^2 N v^r, and the exact one
+  double exact = 0.0;
+  for (int k = 0; k < 5; ++k) {
     const PointSample q = ref->at(xs[k], 3, 0.0);
+    const double r = std::sqrt(xs[k][0] * xs[k][0] + xs[k][1] * xs[k][1] + xs[k][2] * xs[k][2]);
+    double vr = 0.0;
+    for (int d = 0; d < 3; ++d) vr += q.v[static_cast<std::size_t>(d)] * xs[k][d] / r;
     for (int d = 0; d < 3; ++d) {
       t.x.push_back(xs[k][d]);
-      t.v.push_back(1.01 * q.v[static_cast<std::size_t>(d)]);
+      // Particle 1 (at (0, -9, 1)) also moves along x, across its radius.
+      const double across = k == 1 && d == 0 ? 0.05 : 0.0;
+      t.v.push_back((1.0 + dv[k]) * q.v[static_cast<std::size_t>(d)] + across);
     }
-    t.N.push_back(q.N());
+    t.N.push_back((1.0 + dN[k]) * q.N());
     t.n.push_back(q.rho);
     t.P.push_back(q.p);
     t.nu.push_back(1e-3 * (k + 1));
     t.frozen.push_back(k == 2 ? 1 : 0);
+    if (k == 2 || k == 3) continue;
+    const double volume = t.nu.back() / t.N.back();
+    measured += volume * r * r * t.N.back() * (1.0 + dv[k]) * vr;
+    exact += volume * r * r * q.N() * vr;
   }
-  t.count = 4;
-  EXPECT_NEAR(plateau_deviation_at_points(t, 0.0, *ref, "mdot", 6.0, 12.0), 0.01, 1e-12);
+  t.count = 5;
+  const double expected = measured / exact - 1.0;
+  EXPECT_GT(std::abs(expected), 1e-3);  // the perturbations do not cancel
+  EXPECT_NEAR(plateau_deviation_at_points(t, 0.0, *ref, "mdot", 6.0, 12.0), expected, 1e-12);
   // The exact rate there is Mdot = 4 pi r^2 n |u^r| (the flux of N* v^r through the sphere).
   const exact::MichelAccretion oracle(4.0 / 3.0, 8.0, 1.0, 1.0);
   const PointSample q = ref->at(xs[0], 3, 0.0);

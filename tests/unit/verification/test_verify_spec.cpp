@@ -95,6 +95,26 @@ TEST(VerifySpec, BadGatesNameTheFileAndKey) {
   EXPECT_NE(error_with("verify.bogus=1").find("unknown key 'verify.bogus' = 1"), std::string::npos);
   EXPECT_NE(error_with("verify.quick=\"4\"").find("must be an array of integers"),
             std::string::npos);
+  // At points (the Michel scene): no fronts, no plateau of a velocity, no vt.
+  const std::string michel = std::string(RELSPH_SCENE_DIR) + "/michel_accretion_3d.toml";
+  const auto michel_error = [&](const std::string& override_spec) -> std::string {
+    try {
+      read_verify_spec(solver::load_scene(michel, {override_spec}));
+    } catch (const solver::InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(michel_error("verify.front=[{field = \"N\", window = [6.0, 8.0], max_offset = 0.1}]")
+                .find("evaluated at points"),
+            std::string::npos);
+  EXPECT_NE(michel_error("verify.plateau=[{field = \"v\", region = [6.0, 8.0], max_relative = "
+                         "0.1}]")
+                .find("(or mdot)"),
+            std::string::npos);
+  EXPECT_NE(michel_error("verify.fields=[\"N\", \"vt\"]").find("unknown field 'vt'"),
+            std::string::npos);
+  EXPECT_EQ(michel_error("verify.expect_failure=\"accretion rate\""), "");
   const std::string unknown = error_of("[verify.max_counters]\nfloors = 1\n");
   EXPECT_NE(unknown.find("floors"), std::string::npos) << unknown;
   // The angular momentum is measured for the boosted vortex only.

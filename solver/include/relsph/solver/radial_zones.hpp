@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <exception>
 #include <sstream>
+#include <string>
 
 namespace relsph::solver {
 
@@ -61,48 +62,58 @@ void Simulation<PhysicsT>::apply_radial_zones() {
   }
 }
 
-// Each pass runs over the driven particles in parallel; an error at one (a position outside the
-// profile's range, a state that is not physical) is raised after the loop (one of them if
-// several fail).
+// Each pass runs over the driven particles in parallel; an error at one (a state that is not
+// physical there) is raised after the loop as a NumericalError naming the particle (one of them
+// if several fail). A driven particle that has crossed the absorbing radius during this step is
+// left as it was: it is removed at the next step's start, and no SPH particle's support reaches
+// it (apply_radial_zones checks that), while the flow it would take inside may lie beyond the
+// profile's range or near the singularity.
 template <class PhysicsT>
-void Simulation<PhysicsT>::drive_layer_density() {
+bool Simulation<PhysicsT>::drives(std::size_t i) const {
+  return p_.frozen[i] && p_.x[i].norm() >= params_.domain.zones.absorb;
+}
+
+template <class PhysicsT>
+template <class F>
+void Simulation<PhysicsT>::for_each_driven(const char* what, F&& f) {
   const std::size_t nr = p_.n_real;
-  std::exception_ptr error;
+  std::string error;
 #pragma omp parallel for schedule(static) num_threads(params_.threads)
   for (std::size_t i = 0; i < nr; ++i) {
-    if (!p_.frozen[i]) continue;
+    if (!drives(i)) continue;
     try {
-      const PointState<D> q = driven_state_(p_.x[i]);
-      p_.N[i] = q.N;
-      p_.h[i] = params_.eta * std::pow(p_.nu[i] / q.N, 1.0 / D);
-      p_.P[i] = q.P;
-      p_.v[i] = q.v;
-      p_.gamma[i] = q.W;
-    } catch (...) {
+      f(i);
+    } catch (const std::exception& e) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << "driven layer (" << what << ") at t = " << t_ << ", step " << steps_ << ": particle "
+          << p_.id[i] << " at r = " << p_.x[i].norm() << ": " << e.what();
 #pragma omp critical
-      if (!error) error = std::current_exception();
+      if (error.empty()) error = msg.str();
     }
   }
-  if (error) std::rethrow_exception(error);
+  if (!error.empty()) throw NumericalError(error);
+}
+
+template <class PhysicsT>
+void Simulation<PhysicsT>::drive_layer_density() {
+  for_each_driven("density", [&](std::size_t i) {
+    const PointState<D> q = driven_state_(p_.x[i]);
+    p_.N[i] = q.N;
+    p_.h[i] = params_.eta * std::pow(p_.nu[i] / q.N, 1.0 / D);
+    p_.P[i] = q.P;
+    p_.v[i] = q.v;
+    p_.gamma[i] = q.W;
+  });
 }
 
 template <class PhysicsT>
 void Simulation<PhysicsT>::drive_layer_state() {
-  const std::size_t nr = p_.n_real;
-  std::exception_ptr error;
-#pragma omp parallel for schedule(static) num_threads(params_.threads)
-  for (std::size_t i = 0; i < nr; ++i) {
-    if (!p_.frozen[i]) continue;
+  for_each_driven("state", [&](std::size_t i) {
     const LocalMetric<D>* m = nullptr;
     if constexpr (curved) m = &metric_points_.points()[i];
-    try {
-      conserved_from_primitive<Physics>(eos_, p_, i, m, p_.N[i]);
-    } catch (...) {
-#pragma omp critical
-      if (!error) error = std::current_exception();
-    }
-  }
-  if (error) std::rethrow_exception(error);
+    conserved_from_primitive<Physics>(eos_, p_, i, m, p_.N[i]);
+  });
 }
 
 }  // namespace relsph::solver

@@ -227,10 +227,12 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
       std::size_t next_snapshot = 0;
       const auto start = std::chrono::steady_clock::now();
       const double t_end = scene.t_end;
+      double stepped = 0.0;  // particles times steps (radial flows remove particles on the way)
       while (t_end - sim.time() > 1e-12 * t_end) {
         const double target =
             next_snapshot < scene.snapshots.size() ? scene.snapshots[next_snapshot] : t_end;
         sim.step(target - sim.time());
+        stepped += static_cast<double>(sim.particles().n_real);
         if (sim.steps() >= scene.max_steps) {
           std::ostringstream msg;
           msg << "scene '" << scene.name << "': reached time.max_steps = " << scene.max_steps
@@ -265,10 +267,9 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
       r.time = sim.time();
       r.wall_seconds = wall;
       // Block time steps: the particle steps taken (an event advances only some particles).
-      const double updates =
-          sim.counters().particle_steps > 0
-              ? static_cast<double>(sim.counters().particle_steps)
-              : static_cast<double>(real_particles) * static_cast<double>(r.steps);
+      const double updates = sim.counters().particle_steps > 0
+                                 ? static_cast<double>(sim.counters().particle_steps)
+                                 : stepped;
       r.particle_updates_per_second = wall > 0.0 ? updates / wall : 0.0;
       r.drift_baryons = relative_drift(t1.baryons, t0.baryons, t0.baryons);
       // Momentum: the norm of the change of the vector sum nu S, relative to the energy.
@@ -321,6 +322,12 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
             {"cfl", scene.cfl},
             {"courant_speed", scene.courant_speed},
             {"eta", scene.eta}}}};
+      if (params.domain.zones.active()) {
+        r.summary["conservation_note"] =
+            r.summary["conservation_note"].get<std::string>() +
+            "; a radial flow loses the baryons of the particles it absorbs (counters.absorbed) "
+            "and its driven layers exchange momentum and energy with the outside";
+      }
       if (spins) {
         r.summary["conservation"]["angular_momentum"] = r.drift_angular_momentum;
         r.summary["conservation_note"] =

@@ -263,6 +263,9 @@ class Simulation {
 
   // Radial zones (radial_zones.hpp): removal inside the absorbing radius and the driven layers.
   void apply_radial_zones();
+  bool drives(std::size_t i) const;  ///< frozen, outside the absorbing radius
+  template <class F>
+  void for_each_driven(const char* what, F&& f);
   void drive_layer_density();
   void drive_layer_state();
 
