@@ -143,7 +143,8 @@ set_tests_properties(verify.report PROPERTIES LABELS verification TIMEOUT 600)
 
 # Fuzz test of the scene parser and the command line (issue 11): several hundred scene files and
 # flag sets made with a fixed seed from verification/scenes, each refused with exit status 2, a
-# message naming file, key and value, and no output (tests/fuzz; pytest, about 30 s on 2 cores).
+# message naming file, key and value, and no output (tests/fuzz; pytest, about 16 s on 2 cores in
+# the release build and 231 s under ASan, where each of its ~730 runs of relsph starts slowly).
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest"
                 RESULT_VARIABLE relsph_fuzz_pytest_missing OUTPUT_QUIET ERROR_QUIET)
 if(relsph_fuzz_pytest_missing)
@@ -152,7 +153,7 @@ if(relsph_fuzz_pytest_missing)
 else()
   add_test(NAME fuzz.bad_input
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
-  set_tests_properties(fuzz.bad_input PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT
+  set_tests_properties(fuzz.bad_input PROPERTIES LABELS unit TIMEOUT 900 ENVIRONMENT
     "RELSPH_CLI=$<TARGET_FILE:relsph>;RELSPH_SCENE_DIR=${PROJECT_SOURCE_DIR}/verification/scenes;PYTHONDONTWRITEBYTECODE=1")
 endif()
 
