@@ -7,6 +7,7 @@ add_library(relsph_solver
   src/instances_2d.cpp
   src/instances_3d.cpp
   src/instances_gr.cpp
+  src/memory_estimate.cpp
   src/metric_profiles.cpp
   src/placement_multi_d.cpp
   src/radial_inflow.cpp

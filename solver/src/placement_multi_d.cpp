@@ -1,7 +1,6 @@
 // Particle placement in 2-D and 3-D (initial_conditions.hpp): lattices in the box, baryon
 // numbers from the profile along the scene's normal, and the Riemann set-up of two equal-nu
 // lattices, one per state, with a fixed number of transverse rows.
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -167,85 +166,6 @@ double cell_average(const PointProfile<D>& profile, const Vec<D>& centre,
   return sum;
 }
 
-// Spherical shells about the origin for a stationary radial inflow (initial.placement = shells),
-// from initial.r_min to initial.r_max, laid out as the flow keeps them: every shell holds the
-// same m particles of the same nu, and consecutive shells enclose the same baryon number
-// dM = m nu, so that a shell moves in time dM/Mdot to where the next one inside was, and the
-// pattern is stationary (a reservoir of such shells feeds the inflow without injection). The
-// shells cannot be isotropic everywhere: their thickness dM/(4 pi r^2 N*) over their spacing
-// across, r sqrt(4 pi/m), varies as 1/(r^3 N*) (r^-3/2 inside the sonic radius); they are
-// isotropic at the sonic radius r_c, with spacing a = r_c/count there (count particles across
-// it): nu = N*(r_c) a^3 and m = 4 pi count^2. (Shells placed isotropic at every radius are
-// stretched radially by the inflow until the kernel finds no neighbours across them, which an
-// SPH density sum overestimates: +20 % at 4 M after 10 M in a first test.) Each shell is a
-// Fibonacci lattice turned by a random rotation (seeded by initial.seed).
-template <int D>
-void place_shells(const Scene& scene, const PointProfile<D>& state, long count,
-                  std::vector<Vec<D>>& x, std::vector<double>& nu) {
-  if constexpr (D != 3) {
-    (void)scene, (void)state, (void)count, (void)x, (void)nu;
-    throw InputError(scene.origin + ": key 'initial.placement' = 'shells' is 3-D only");
-  } else {
-    const InitialState& in = scene.initial;
-    const auto density = [&](double r) { return state(Vec<D>(r, 0.0, 0.0)).N; };
-    // The baryons in [a, b]: 3-point Gauss–Legendre on 8 pieces (the profile is smooth).
-    const auto shell_mass = [&](double lo, double hi) {
-      double sum = 0.0;
-      const int pieces = 8;
-      for (int k = 0; k < pieces; ++k) {
-        const double l = lo + (hi - lo) * k / pieces;
-        const double u = lo + (hi - lo) * (k + 1) / pieces;
-        for (int q = 0; q < 3; ++q) {
-          const double r = 0.5 * (l + u) + 0.5 * (u - l) * kNodes[q];
-          sum += 0.5 * (u - l) * kWeights[q] * 4.0 * std::numbers::pi * r * r * density(r);
-        }
-      }
-      return sum;
-    };
-    const double r_c = in.sonic_radius;
-    const double a = r_c / static_cast<double>(count);
-    const double nu_shell = density(r_c) * a * a * a;
-    const long m = std::lround(4.0 * std::numbers::pi * static_cast<double>(count * count));
-    const double dM = static_cast<double>(m) * nu_shell;
-    // The radius where the baryons counted from r_c (negative inside it) reach `target`.
-    const auto radius_at = [&](double target) {
-      double lo = in.r_min;
-      double hi = in.r_max;
-      for (int it = 0; it < 80; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        const double enclosed = mid >= r_c ? shell_mass(r_c, mid) : -shell_mass(mid, r_c);
-        (enclosed < target ? lo : hi) = mid;
-      }
-      return 0.5 * (lo + hi);
-    };
-    const double below = -shell_mass(in.r_min, r_c);
-    const double above = shell_mass(r_c, in.r_max);
-    std::mt19937_64 rng(static_cast<std::uint64_t>(in.seed));
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const double golden_angle = std::numbers::pi * (3.0 - std::sqrt(5.0));
-    const double two_pi = 2.0 * std::numbers::pi;
-    // Shell k sits at the middle of its baryons, (k + 1/2) dM from r_c.
-    for (auto k = static_cast<long>(std::ceil(below / dM - 0.5));
-         (static_cast<double>(k) + 0.5) * dM <= above; ++k) {
-      const double radius = radius_at((static_cast<double>(k) + 0.5) * dM);
-      // A uniformly random rotation (Shoemake's unit quaternion from three uniforms).
-      const double u1 = unit(rng), u2 = unit(rng), u3 = unit(rng);
-      const Eigen::Quaterniond q(
-          std::sqrt(u1) * std::cos(two_pi * u3), std::sqrt(1.0 - u1) * std::sin(two_pi * u2),
-          std::sqrt(1.0 - u1) * std::cos(two_pi * u2), std::sqrt(u1) * std::sin(two_pi * u3));
-      const Eigen::Matrix3d turn = q.normalized().toRotationMatrix();
-      for (long j = 0; j < m; ++j) {
-        const double z = 1.0 - (2.0 * static_cast<double>(j) + 1.0) / static_cast<double>(m);
-        const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
-        const double phi = golden_angle * static_cast<double>(j);
-        const Eigen::Vector3d e(rho * std::cos(phi), rho * std::sin(phi), z);
-        x.push_back(radius * (turn * e));
-        nu.push_back(nu_shell);
-      }
-    }
-  }
-}
-
 }  // namespace
 
 Domain domain_at_resolution(const Scene& scene, long count) {
@@ -321,7 +241,14 @@ ParticleSet<D> place_particles_multi_d(const Scene& scene, const InitialProfile&
   };
 
   if (in.placement == "shells") {
-    place_shells<D>(scene, state, count, x, nu);
+    // The Michel inflow's shells (radial_inflow.hpp); the scene reader allows them in 3-D only.
+    if constexpr (D == 3) {
+      const ShellLayout layout = michel_shells(scene, count);
+      x = shell_points(layout, in.seed);
+      nu.assign(x.size(), layout.nu);
+    } else {
+      throw InputError(scene.origin + ": key 'initial.placement' = 'shells' is 3-D only");
+    }
     cell.assign(x.size(), {0.0, 0.0, 0.0});  // (jitter is refused for shells)
   } else if (in.placement == "uniform") {
     // One lattice over the box; nu = the cell average of N times the cell volume.

@@ -1,10 +1,12 @@
-// Michel accretion as the solver sets it up (radial_inflow.hpp).
+// Michel accretion as the solver sets it up (radial_inflow.hpp): the flow and its shells.
 #include "relsph/solver/radial_inflow.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <random>
 #include <sstream>
 
 #include "relsph/solver/errors.hpp"
@@ -166,5 +168,76 @@ PointProfile<D> michel_point_profile(const Scene& scene) {
 
 template PointProfile<2> michel_point_profile<2>(const Scene&);
 template PointProfile<3> michel_point_profile<3>(const Scene&);
+
+ShellLayout michel_shells(const Scene& scene, long count) {
+  const InitialState& in = scene.initial;
+  const PointProfile<3> state = michel_point_profile<3>(scene);
+  const auto density = [&](double r) { return state(Vec<3>(r, 0.0, 0.0)).N; };
+  // The baryons in [lo, hi]: 3-point Gauss–Legendre on 8 pieces (the profile is smooth).
+  const auto baryons = [&](double lo, double hi) {
+    constexpr double kNodes[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
+    constexpr double kWeights[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+    double sum = 0.0;
+    const int pieces = 8;
+    for (int k = 0; k < pieces; ++k) {
+      const double l = lo + (hi - lo) * k / pieces;
+      const double u = lo + (hi - lo) * (k + 1) / pieces;
+      for (int q = 0; q < 3; ++q) {
+        const double r = 0.5 * (l + u) + 0.5 * (u - l) * kNodes[q];
+        sum += 0.5 * (u - l) * kWeights[q] * 4.0 * std::numbers::pi * r * r * density(r);
+      }
+    }
+    return sum;
+  };
+  const double r_c = in.sonic_radius;
+  const double a = r_c / static_cast<double>(count);
+  ShellLayout layout;
+  layout.nu = density(r_c) * a * a * a;
+  layout.per_shell = std::lround(4.0 * std::numbers::pi * static_cast<double>(count * count));
+  const double dM = static_cast<double>(layout.per_shell) * layout.nu;
+  // The radius where the baryons counted from r_c (negative inside it) reach `target`.
+  const auto radius_at = [&](double target) {
+    double lo = in.r_min;
+    double hi = in.r_max;
+    for (int it = 0; it < 80; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      const double enclosed = mid >= r_c ? baryons(r_c, mid) : -baryons(mid, r_c);
+      (enclosed < target ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  const double below = -baryons(in.r_min, r_c);
+  const double above = baryons(r_c, in.r_max);
+  // Shell k sits at the middle of its baryons, (k + 1/2) dM from r_c.
+  for (auto k = static_cast<long>(std::ceil(below / dM - 0.5));
+       (static_cast<double>(k) + 0.5) * dM <= above; ++k)
+    layout.radii.push_back(radius_at((static_cast<double>(k) + 0.5) * dM));
+  return layout;
+}
+
+std::vector<Vec<3>> shell_points(const ShellLayout& layout, long seed) {
+  std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double golden_angle = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  const double two_pi = 2.0 * std::numbers::pi;
+  const long m = layout.per_shell;
+  std::vector<Vec<3>> x;
+  x.reserve(static_cast<std::size_t>(layout.particles()));
+  for (const double radius : layout.radii) {
+    // A uniformly random rotation (Shoemake's unit quaternion from three uniforms).
+    const double u1 = unit(rng), u2 = unit(rng), u3 = unit(rng);
+    const Eigen::Quaterniond q(
+        std::sqrt(u1) * std::cos(two_pi * u3), std::sqrt(1.0 - u1) * std::sin(two_pi * u2),
+        std::sqrt(1.0 - u1) * std::cos(two_pi * u2), std::sqrt(u1) * std::sin(two_pi * u3));
+    const Eigen::Matrix3d turn = q.normalized().toRotationMatrix();
+    for (long j = 0; j < m; ++j) {
+      const double z = 1.0 - (2.0 * static_cast<double>(j) + 1.0) / static_cast<double>(m);
+      const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+      const double phi = golden_angle * static_cast<double>(j);
+      x.push_back(radius * (turn * Eigen::Vector3d(rho * std::cos(phi), rho * std::sin(phi), z)));
+    }
+  }
+  return x;
+}
 
 }  // namespace relsph::solver

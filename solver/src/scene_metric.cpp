@@ -103,6 +103,16 @@ void read_metric(Scene& s, const Reader& r) {
             "is required for a Michel inflow (the inner driven layer)");
     require(z.absorb > 0.0, r, "domain.absorb_radius",
             "is required for a Michel inflow: particles falling on must be removed");
+    // The zones set every particle's frozen flag by its radius (radial_zones.hpp): the box's
+    // faces stay open.
+    const char* faces[3][2] = {{"domain.left", "domain.right"},
+                               {"domain.bottom", "domain.top"},
+                               {"domain.back", "domain.front"}};
+    for (int d = 0; d < 3; ++d) {
+      const Axis& ax = s.domain.axis[static_cast<std::size_t>(d)];
+      require(ax.lower == BoundaryKind::Open, r, faces[d][0], "a Michel inflow's box is open");
+      require(ax.upper == BoundaryKind::Open, r, faces[d][1], "a Michel inflow's box is open");
+    }
     require(std::isfinite(z.outer) && z.outer < in.r_max, r, "domain.outer_radius",
             "is required for a Michel inflow and must lie inside initial.r_max (the shells "
             "beyond it are the reservoir)");

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "relsph/solver/errors.hpp"
 #include "relsph/verification/norms.hpp"
 
 namespace relsph::verification {
@@ -23,6 +24,46 @@ std::string plateau_gate_name(const PlateauCheck& c, long resolution, bool absol
   return std::string(absolute ? "mean |" : "mean ") + c.field + "/exact - 1" +
          (absolute ? "|" : "") + " on [" + std::to_string(c.region_min).substr(0, 5) + ", " +
          std::to_string(c.region_max).substr(0, 5) + "] at N=" + std::to_string(resolution);
+}
+
+namespace {
+double accretion_rate_deviation(const solver::ParticleTable& state, double time,
+                                const PointReference& reference, double r_min, double r_max) {
+  const auto d = static_cast<std::size_t>(state.dimension);
+  // The accretion rate -4 pi r^2 N* v^r (baryons crossing the sphere r per unit time; the
+  // radial flux of the current N* v^i, sqrt(-g) = 1 in Kerr–Schild coordinates), averaged over
+  // the region's volume, against the exact one over the same volumes: signed.
+  double measured = 0.0;
+  double exact = 0.0;
+  for (std::size_t i = 0; i < state.count; ++i) {
+    double r2 = 0.0;
+    for (std::size_t k = 0; k < d; ++k) r2 += state.x[i * d + k] * state.x[i * d + k];
+    const double r = std::sqrt(r2);
+    if (state.frozen[i] || r < r_min || r > r_max) continue;
+    const double* x = &state.x[i * d];
+    const PointSample ref = reference.at(x, state.dimension, time);
+    double vr = 0.0;
+    double vr_ref = 0.0;
+    for (std::size_t k = 0; k < d; ++k) {
+      vr += state.v[i * d + k] * x[k] / r;
+      vr_ref += ref.v[k] * x[k] / r;
+    }
+    const double volume = state.nu[i] / state.N[i];
+    measured += volume * r * r * state.N[i] * vr;
+    exact += volume * r * r * ref.N() * vr_ref;
+  }
+  if (exact == 0.0) throw solver::InputError("plateau check: no particles with |x| in the region");
+  return measured / exact - 1.0;
+}
+}  // namespace
+
+double plateau_value(const PlateauCheck& c, const solver::ParticleTable& state, double time,
+                     const PointReference* point, const Reference* reference) {
+  if (c.field == "mdot")
+    return accretion_rate_deviation(state, time, *point, c.region_min, c.region_max);
+  if (point)
+    return plateau_deviation_at_points(state, time, *point, c.field, c.region_min, c.region_max);
+  return plateau_deviation(state, time, *reference, c.field, c.region_min, c.region_max);
 }
 
 FrontVerdict check_front(const FrontCheck& c, const solver::ParticleTable& state, double time,

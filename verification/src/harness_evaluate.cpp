@@ -164,10 +164,8 @@ json evaluate_scene(const HarnessOptions& opt, const SceneEntry& entry,
     if ((reference || point) && !self) {
       for (const PlateauCheck& c : spec.plateaus) {
         if (c.at_particles != 0 && r->particles != c.at_particles) continue;
-        const double dev = point ? plateau_deviation_at_points(res.final_state, res.time, *point,
-                                                               c.field, c.region_min, c.region_max)
-                                 : plateau_deviation(state, res.time, *reference, c.field,
-                                                     c.region_min, c.region_max);
+        const double dev = plateau_value(c, point ? res.final_state : state, res.time, point.get(),
+                                         reference.get());
         gate(plateau_gate_name(c, r->particles, point != nullptr), std::abs(dev), c.max_relative,
              std::abs(dev) <= c.max_relative);
       }

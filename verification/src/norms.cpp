@@ -171,31 +171,6 @@ double plateau_deviation_at_points(const solver::ParticleTable& state, double ti
                                    const PointReference& reference, const std::string& field,
                                    double r_min, double r_max) {
   const auto d = static_cast<std::size_t>(state.dimension);
-  if (field == "mdot") {
-    // The accretion rate -4 pi r^2 N* v^r (baryons crossing the sphere r per unit time; the
-    // radial flux of the current N* v^i, sqrt(-g) = 1 in Kerr–Schild coordinates), averaged over
-    // the region's volume, against the exact one over the same volumes: signed.
-    double measured = 0.0;
-    double exact = 0.0;
-    for (std::size_t i = 0; i < state.count; ++i) {
-      const double r = radius_of(state, i);
-      if (state.frozen[i] || r < r_min || r > r_max) continue;
-      const double* x = &state.x[i * d];
-      const PointSample ref = reference.at(x, state.dimension, time);
-      double vr = 0.0;
-      double vr_ref = 0.0;
-      for (std::size_t k = 0; k < d; ++k) {
-        vr += state.v[i * d + k] * x[k] / r;
-        vr_ref += ref.v[k] * x[k] / r;
-      }
-      const double volume = state.nu[i] / state.N[i];
-      measured += volume * r * r * state.N[i] * vr;
-      exact += volume * r * r * ref.N() * vr_ref;
-    }
-    if (exact == 0.0)
-      throw solver::InputError("plateau check: no particles with |x| in the region");
-    return measured / exact - 1.0;
-  }
   double sum = 0.0;
   long count = 0;
   for (std::size_t i = 0; i < state.count; ++i) {

@@ -225,8 +225,7 @@ int run_score(const ScoreOptions& o) {
     if (o.gates && !self) {
       for (const PlateauCheck& c : spec.plateaus) {
         if (c.at_particles != 0 && in.data.resolution != c.at_particles) continue;
-        const double dev =
-            plateau_deviation(state, in.time, *reference, c.field, c.region_min, c.region_max);
+        const double dev = plateau_value(c, state, in.time, nullptr, reference.get());
         gate(plateau_gate_name(c, in.data.resolution), std::abs(dev), c.max_relative,
              std::abs(dev) <= c.max_relative);
       }

@@ -150,7 +150,7 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
     for (const auto& e : *plateaus) {
       const toml::table& t = *e.as_table();
       PlateauCheck c;
-      // "mdot": the accretion rate of a radial inflow (plateau_deviation_at_points).
+      // "mdot": the accretion rate of a radial inflow (gate_checks.hpp, plateau_value).
       if (t["field"].value_or(std::string()) == "mdot") {
         if (s.reference != "michel")
           fail("plateau", "field 'mdot' (the accretion rate) needs reference = 'michel'");

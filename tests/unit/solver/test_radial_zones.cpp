@@ -175,33 +175,28 @@ TEST(RadialZones, LongStepsCarryDrivenParticlesPastTheAbsorbingRadiusHarmlessly)
   }
 }
 
-TEST(RadialZones, AnExhaustedReservoirStopsTheRun) {
-  const Scene scene = load_scene(kScene, {"initial.r_max=14.0"});
+// The NumericalError of a short run of the scene with `overrides`, or "" if it ran.
+std::string numerical_error_of(const std::vector<std::string>& overrides) {
   RunOptions o;
   o.particles = 6;
   o.step_limit = 2;
   try {
-    run_scene(scene, o);
-    FAIL() << "expected a NumericalError";
+    run_scene(load_scene(kScene, overrides), o);
   } catch (const NumericalError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("outer driven layer has run out"), std::string::npos) << what;
-    EXPECT_NE(what.find("initial.r_max"), std::string::npos) << what;
+    return e.what();
   }
+  return "";
+}
+
+TEST(RadialZones, AnExhaustedReservoirStopsTheRun) {
+  const std::string what = numerical_error_of({"initial.r_max=14.0"});
+  EXPECT_NE(what.find("outer driven layer has run out"), std::string::npos) << what;
+  EXPECT_NE(what.find("initial.r_max"), std::string::npos) << what;
 }
 
 TEST(RadialZones, AnInnerLayerThinnerThanTheSupportStopsTheRun) {
-  const Scene scene = load_scene(kScene, {"domain.absorb_radius=5.0"});
-  RunOptions o;
-  o.particles = 6;
-  o.step_limit = 2;
-  try {
-    run_scene(scene, o);
-    FAIL() << "expected a NumericalError";
-  } catch (const NumericalError& e) {
-    EXPECT_NE(std::string(e.what()).find("domain.absorb_radius = 5"), std::string::npos)
-        << e.what();
-  }
+  const std::string what = numerical_error_of({"domain.absorb_radius=5.0"});
+  EXPECT_NE(what.find("domain.absorb_radius = 5"), std::string::npos) << what;
 }
 
 TEST(RadialZones, SceneKeysAreChecked) {
@@ -226,6 +221,7 @@ TEST(RadialZones, SceneKeysAreChecked) {
   EXPECT_NE(error_of({"domain.absorb_radius=0.0"}).find("domain.absorb_radius"), std::string::npos);
   EXPECT_NE(error_of({"domain.absorb_radius=5.5"}).find("domain.absorb_radius"), std::string::npos);
   EXPECT_NE(error_of({"domain.outer_radius=24.0"}).find("domain.outer_radius"), std::string::npos);
+  EXPECT_NE(error_of({"domain.top=\"frozen\""}).find("domain.top"), std::string::npos);
 }
 
 TEST(RadialZones, ZonesNeedARadialInflow) {

@@ -9,7 +9,7 @@
 #include "relsph/exact/michel.hpp"
 #include "relsph/solver/radial_inflow.hpp"
 #include "relsph/solver/scene.hpp"
-#include "relsph/verification/norms.hpp"
+#include "relsph/verification/gate_checks.hpp"
 #include "relsph/verification/reference.hpp"
 
 namespace relsph::verification {
@@ -78,7 +78,11 @@ TEST(MichelSetUp, TheAccretionRateCheckMeasuresTheRadialFlux) {
   t.count = 5;
   const double expected = measured / exact - 1.0;
   EXPECT_GT(std::abs(expected), 1e-3);  // the perturbations do not cancel
-  EXPECT_NEAR(plateau_deviation_at_points(t, 0.0, *ref, "mdot", 6.0, 12.0), expected, 1e-12);
+  PlateauCheck check;
+  check.field = "mdot";
+  check.region_min = 6.0;
+  check.region_max = 12.0;
+  EXPECT_NEAR(plateau_value(check, t, 0.0, ref.get(), nullptr), expected, 1e-12);
   // The exact rate there is Mdot = 4 pi r^2 n |u^r| (the flux of N* v^r through the sphere).
   const exact::MichelAccretion oracle(4.0 / 3.0, 8.0, 1.0, 1.0);
   const PointSample q = ref->at(xs[0], 3, 0.0);

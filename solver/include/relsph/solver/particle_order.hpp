@@ -21,12 +21,6 @@ class ParticleOrder {
  public:
   static constexpr long kMortonInterval = 8;
 
-  /// Re-orders the real particles of p if they are out of order (1-D, ties broken by index) or
-  /// at every kMortonInterval-th step (2-D/3-D; `step` is the step count, and a step is sorted
-  /// once). Every permuted field of the registry follows, and `more(permute)` lets the caller
-  /// permute further per-particle vectors of double, Vec<D>, int64 or uint8 (the switch's
-  /// history, the leapfrog's rates, the block schedule) with the same permutation. Returns whether
-  /// it re-ordered.
   /// Removes the real particles whose `keep` entry is 0, keeping the order of the others: every
   /// permuted field of the registry, and every field `more(f)` gives (of the real particles'
   /// size), shrinks to the particles kept (ghosts are made anew at the next stage). Returns how
@@ -53,6 +47,12 @@ class ParticleOrder {
     return nr - kept;
   }
 
+  /// Re-orders the real particles of p if they are out of order (1-D, ties broken by index) or
+  /// at every kMortonInterval-th step (2-D/3-D; `step` is the step count, and a step is sorted
+  /// once). Every permuted field of the registry follows, and `more(permute)` lets the caller
+  /// permute further per-particle vectors of double, Vec<D>, int64 or uint8 (the switch's
+  /// history, the leapfrog's rates, the block schedule) with the same permutation. Returns whether
+  /// it re-ordered.
   template <class MoreFields>
   bool sort(ParticleSet<D>& p, long step, MoreFields&& more) {
     const std::size_t nr = p.n_real;

@@ -23,14 +23,10 @@ struct RecoveryTally {
   long recoveries = 0;
 };
 
-/// The numerical variables of the real particles from their primitives: `p` holds x, v, gamma
-/// (flat space: from the placement), P and the summed N; `metric_points` the metric at each
-/// particle (curved metrics only). The thermal state comes from P and the summed density, or,
-/// with `profile_density` (the placement's N per particle), from P and the profile (the exact
-/// entropy across a jump). Throws InputError for a state that is not physical.
 /// Particle i's numerical variables from its primitives (conserved_from_primitives; the
-/// driven layers of a radial flow, every stage). `n_thermal_density`: the density the thermal
-/// state is taken at (the summed N, or the profile's).
+/// driven layers of a radial flow, every stage). `thermal_density`: the computing-frame density
+/// the thermal state is taken at (the summed N, or the profile's). Throws InputError for a state
+/// that is not physical.
 template <class Physics>
 void conserved_from_primitive(const typename Physics::Eos& eos, ParticleSet<Physics::D>& p,
                               std::size_t i, const LocalMetric<Physics::D>* metric,

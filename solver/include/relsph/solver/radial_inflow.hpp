@@ -69,4 +69,28 @@ class MichelInflow {
 template <int D>
 PointProfile<D> michel_point_profile(const Scene& scene);
 
+/// The shells of a Michel scene at resolution `count` (initial.placement = shells), laid out as
+/// the stationary flow keeps them: every shell holds `per_shell` particles of baryon number
+/// `nu`, and consecutive shells enclose the same baryon number per_shell nu, so that a shell
+/// moves in time per_shell nu / Mdot to where the next one inside was and the pattern is
+/// stationary (the reservoir feeds the inflow without injection). The shells cannot be isotropic
+/// everywhere: their thickness over their spacing across varies as 1/(r^3 N*) (r^-3/2 inside the
+/// sonic radius). They are isotropic at the sonic radius r_c with spacing a = r_c/count there
+/// (count particles across it): nu = N*(r_c) a^3, per_shell = 4 pi count^2. (Shells isotropic at
+/// every radius are stretched radially by the inflow until the kernel finds no neighbours across
+/// them, which an SPH density sum overestimates: +20 % at 4 M after 10 M in a first test.)
+struct ShellLayout {
+  double nu = 0.0;
+  long per_shell = 0;
+  std::vector<double> radii;  ///< increasing, each at the middle of its shell's baryons
+  double particles() const {
+    return static_cast<double>(per_shell * static_cast<long>(radii.size()));
+  }
+};
+ShellLayout michel_shells(const Scene& scene, long count);
+
+/// The particles of the layout: each shell a Fibonacci lattice turned by a uniformly random
+/// rotation (drawn from `seed`), so that the shells do not line up.
+std::vector<Vec<3>> shell_points(const ShellLayout& layout, long seed);
+
 }  // namespace relsph::solver

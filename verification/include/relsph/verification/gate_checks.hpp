@@ -18,6 +18,14 @@ nlohmann::json norms_json(const std::map<std::string, double>& norms);
 /// `absolute`: the mean |q/exact - 1| of a genuinely multi-D reference.
 std::string plateau_gate_name(const PlateauCheck& check, long resolution, bool absolute = false);
 
+/// A plateau check's value (signed; the gate takes its magnitude): the mean deviation of its field
+/// (norms.hpp), against a point reference when `point` is given, else along the profile; and for
+/// field "mdot" (Michel accretion, at points) the accretion rate -4 pi r^2 N* v^r averaged over
+/// the volume of the unfrozen particles with |x| in the region, over the exact one's, minus 1
+/// (the radial flux of N* v^i, sqrt(-g) = 1 in Kerr–Schild coordinates).
+double plateau_value(const PlateauCheck& check, const solver::ParticleTable& state, double time,
+                     const PointReference* point, const Reference* reference);
+
 /// A front position checked against the exact one: the metrics entry, the gate's name and its
 /// value |x - x_exact| (infinite when the front is not found in its window).
 struct FrontVerdict {

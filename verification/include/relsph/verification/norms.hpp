@@ -74,8 +74,7 @@ ErrorNorms trajectory_errors(const solver::ParticleTable& state, double time,
 ErrorNorms l1_errors_at_points(const solver::ParticleTable& state, double time,
                                const PointReference& reference, const NormOptions& options);
 /// Mean of |q/q_ref - 1| over the unfrozen particles with |x| in [r_min, r_max] (absolute, so
-/// that an overshoot and an undershoot do not cancel). Field "mdot": the accretion rate
-/// -4 pi r^2 N* v^r averaged over the region's volume, over the exact one's, minus 1 (signed).
+/// that an overshoot and an undershoot do not cancel).
 double plateau_deviation_at_points(const solver::ParticleTable& state, double time,
                                    const PointReference& reference, const std::string& field,
                                    double r_min, double r_max);
