@@ -32,6 +32,29 @@ SideState read_side(const Reader& r, const std::string& prefix) {
 // [initial]: each set-up type reads its own keys (build_scene); a key of another type would be
 // silently ignored, so it is an error naming the key, the type it belongs to and this one. The
 // placement keys serve every SPH set-up; test particles take none of them.
+// A test particle is cold dust on a geodesic, moved at the fixed step time.dt: no kernel sums, no
+// pressure, no dissipation, no Courant step. A key that would shape those is refused rather than
+// read and ignored.
+void refuse_sph_keys(const Reader& r) {
+  constexpr std::array kSphOnly = {"physics.eos",   "physics.gamma",      "physics.kernel",
+                                   "physics.eta",   "physics.grad_h",     "physics.gradient",
+                                   "time.cfl",      "time.courant_speed", "time.block_levels",
+                                   "time.block_cfl"};
+  for (const char* key : kSphOnly) {
+    if (r.find(key))
+      r.fail(key, "shapes the SPH method; a test particle (cold, no SPH sums) takes none");
+  }
+  if (const toml::node* d = r.find("dissipation")) {
+    for (const auto& [k, node] : *d->as_table()) {
+      const std::string key = "dissipation." + std::string(k.str());
+      if (key == "dissipation.scheme" && node.value<std::string>() == "none") continue;
+      r.fail(
+          key,
+          "a test particle carries no dissipation (only dissipation.scheme = \"none\" may be set)");
+    }
+  }
+}
+
 void check_initial_keys(const Reader& r, const std::string& type) {
   static const std::vector<std::string> placement{"type",  "particles", "placement",   "lattice",
                                                   "waves", "rows",      "nu_exponent", "jitter",
@@ -145,6 +168,7 @@ void read_initial(Scene& s, const Reader& r) {
             "is the divisor of time.dt for test particles: must be >= 1");
     require(s.integrator != "leapfrog", r, "time.integrator",
             "'leapfrog' needs SPH particles; test particles take euler, rk2 or rk3");
+    refuse_sph_keys(r);
   } else {
     require(in.particles >= 2, r, "initial.particles", "must be >= 2");
   }

@@ -106,6 +106,42 @@ TEST(Scene, KeysOfAnotherSetUpTypeAreErrors) {
       "");
 }
 
+// A test particle has no SPH sums, pressure, dissipation or Courant step: a key that would shape
+// them is refused, not read and ignored.
+TEST(Scene, TestParticlesRefuseTheKeysOfTheSphMethod) {
+  const char* particle = R"(
+[scene]
+name = "tp"
+[physics]
+dimension = 1
+[dissipation]
+scheme = "none"
+[time]
+dt = 0.5
+t_end = 1.0
+[domain]
+xmin = -20.0
+xmax = 20.0
+[metric]
+type = "kerr_schild"
+[initial]
+type = "test_particle"
+particles = 1
+position = [10.0]
+velocity = [0.0]
+)";
+  EXPECT_EQ(error_of(particle), "");
+  for (const char* set :
+       {"physics.gradient=\"integral\"", "physics.kernel=\"m4\"", "physics.eta=1.2",
+        "physics.grad_h=false", "physics.gamma=1.5", "physics.eos=\"ideal\"", "time.cfl=0.2",
+        "time.courant_speed=\"flow\"", "dissipation.scheme=\"switch\"", "dissipation.K=1"}) {
+    const std::string key = std::string(set).substr(0, std::string(set).find('='));
+    const std::string e = error_of(particle, {set});
+    EXPECT_NE(e.find("key '" + key + "'"), std::string::npos) << set << ": " << e;
+    EXPECT_NE(e.find("test particle"), std::string::npos) << set << ": " << e;
+  }
+}
+
 TEST(Scene, MalformedTomlQuotesTheLine) {
   const std::string e = error_of(std::string(kScene) + "[dissipation]\nK_max == 2\n");
   EXPECT_NE(e.find("scene.toml:"), std::string::npos) << e;
