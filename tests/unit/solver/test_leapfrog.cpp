@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
+#include <set>
 #include <vector>
 
 #include "relsph/solver/simulation.hpp"
@@ -75,6 +77,49 @@ TEST(Simulation, LeapfrogRatesFollowTheParticleOrder) {
   EXPECT_GT(sim.counters().resorts, 10);
   EXPECT_LT(std::abs(t1.momentum[0] - t0.momentum[0]) / t0.energy, 1e-12);
   EXPECT_LT(std::abs(t1.energy - t0.energy) / t0.energy, 1e-12);
+}
+
+// The same, particle by particle: after a leapfrog step the stored rates and signal speeds
+// (dS/dt, deps/dt, and v_sig max, min and Courant, which the next step's time step and switch
+// read) are keyed by particle id; re-sorting (synchronise) must carry every one of them along.
+TEST(Simulation, LeapfrogSignalSpeedsFollowTheParticleOrder) {
+  ParticleSet<1> p = random_flow_1d(200, 9, 0.9);
+  SolverParams s = params_1d(BoundaryKind::Periodic, BoundaryKind::Periodic);
+  s.integrator = "leapfrog";
+  s.cfl = 0.5;
+  s.dissipation.K_max = 1.0;
+  s.courant_speed = CourantSpeed::Flow;  // v_sig relative to the flow is kept per particle
+  Simulation<Switched1D> sim(IdealGasEos{5.0 / 3.0}, s, std::move(p));
+  struct Rates {
+    double dS, deps, vmax, vmin, vcourant;
+    bool operator==(const Rates&) const = default;
+  };
+  const auto by_id = [&] {
+    std::map<std::int64_t, Rates> out;
+    const ParticleSet<1>& q = sim.particles();
+    const Derivatives<1>& r = sim.rates();
+    for (std::size_t i = 0; i < q.n_real; ++i) {
+      out[q.id[i]] = {r.dS[i][0], r.deps[i], r.vsig_max[i], r.vsig_min[i], r.vsig_courant[i]};
+    }
+    return out;
+  };
+  int checked = 0;
+  for (int k = 0; k < 200 && checked < 5; ++k) {
+    sim.step(1.0);
+    const auto before = by_id();
+    const std::int64_t resorts = sim.counters().resorts;
+    sim.synchronise();
+    if (sim.counters().resorts == resorts) continue;
+    ++checked;
+    const auto after = by_id();
+    std::set<double> speeds;
+    for (const auto& [id, rates] : before) {
+      ASSERT_TRUE(rates == after.at(id)) << "particle id " << id << " after step " << k;
+      speeds.insert(rates.vcourant);
+    }
+    EXPECT_GT(speeds.size(), 100u);  // the speeds differ from particle to particle
+  }
+  EXPECT_EQ(checked, 5);
 }
 
 }  // namespace

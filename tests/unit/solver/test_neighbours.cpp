@@ -96,6 +96,53 @@ TEST(Neighbours, TreeEqualsBruteForceInOneTwoAndThreeDimensions) {
   check_tree<3>(14, 5, 1);  // fewer particles than a leaf
 }
 
+// Sets of more than kTaskMinimum (8192) particles build their upper subtrees as OpenMP tasks,
+// two threads at a time here. Clustered positions (a dense ball in a sparse box) make the halves
+// of each split unequal in extent. Every 11th particle's symmetric set and gather must equal the
+// brute-force sets, and the tree built on one thread must give the same lists, entry for entry.
+TEST(Neighbours, TreeBuiltInTasksEqualsBruteForce) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> pos(0.0, 1.0);
+  std::normal_distribution<double> ball(0.5, 0.05);
+  std::lognormal_distribution<double> rad(std::log(0.03), 0.6);
+  const std::size_t n = 24000;
+  std::vector<Vec<3>> x(n);
+  std::vector<double> radius(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool dense = i % 3 == 0;
+    for (int d = 0; d < 3; ++d) x[i][d] = dense ? ball(rng) : pos(rng);
+    radius[i] = dense ? 0.2 * rad(rng) : rad(rng);
+  }
+  TreeNeighbours<3> tasks;
+  tasks.build(x, n, 2);
+  tasks.build_symmetric(radius, n, 2);
+  TreeNeighbours<3> serial;
+  serial.build(x, n, 1);
+  serial.build_symmetric(radius, n, 1);
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < n; i += 11) {
+    std::set<std::size_t> want;
+    std::set<std::size_t> want_gather;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double r = (x[i] - x[j]).norm();
+      if (r <= std::max(radius[i], radius[j])) want.insert(j);
+      if (r <= radius[i]) want_gather.insert(j);
+    }
+    std::vector<std::size_t> a;
+    std::vector<std::size_t> b;
+    tasks.for_each_symmetric(i, [&](std::size_t j) { a.push_back(j); });
+    serial.for_each_symmetric(i, [&](std::size_t j) { b.push_back(j); });
+    ASSERT_EQ(std::set<std::size_t>(a.begin(), a.end()), want) << "particle " << i;
+    ASSERT_EQ(a.size(), want.size()) << "particle " << i << ": a neighbour listed twice";
+    ASSERT_EQ(a, b) << "particle " << i;
+    std::set<std::size_t> gathered;
+    tasks.for_each(tasks.gather(i, radius[i], {}, 0), [&](std::size_t j) { gathered.insert(j); });
+    ASSERT_EQ(gathered, want_gather) << "particle " << i;
+    pairs += a.size();
+  }
+  EXPECT_GT(pairs, 10 * (n / 11));  // the sets are not trivially small
+}
+
 template <int D>
 void check_random_set(unsigned seed, std::size_t n) {
   std::mt19937_64 rng(seed);

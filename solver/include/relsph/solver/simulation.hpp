@@ -151,6 +151,9 @@ class Simulation {
   }
 
   const ParticleSet<D>& particles() const { return p_; }
+  /// The rates and signal speeds of the last evaluation, in the particles' current order (the
+  /// leapfrog keeps them for the next step's first kick and Courant limit).
+  const Derivatives<D>& rates() const { return deriv_; }
   double time() const { return t_; }
   long steps() const { return steps_; }
   RunCounters counters() const {
