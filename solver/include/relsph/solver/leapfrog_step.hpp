@@ -49,6 +49,10 @@ double Simulation<PhysicsT>::leapfrog_step(double dt_limit) {
   const auto leaves_set = [&](std::size_t i, const V& S, double eps) {
     return !p_.frozen[i] && below_cold_limit(S, eps);
   };
+  // The predicted state S^n + dt R^n, eps^n + dt deps^n: checked before the drift, then set for
+  // the rates R^{n+1} (recomputing it costs less than storing it).
+  const auto predicted_S = [&](std::size_t i, double dt) { return V(s0_[i] + dt * deriv_.dS[i]); };
+  const auto predicted_eps = [&](std::size_t i, double dt) { return e0_[i] + dt * deriv_.deps[i]; };
   double dt = step_size(dt_limit, dt_limit);
   for (int attempt = 0;; ++attempt) {
     const double half = 0.5 * dt;
@@ -60,7 +64,7 @@ double Simulation<PhysicsT>::leapfrog_step(double dt_limit) {
       s_half_[i] = s0_[i] + half * deriv_.dS[i];
       e_half_[i] = e0_[i] + half * deriv_.deps[i];
       if (leaves_set(i, s_half_[i], e_half_[i]) ||
-          leaves_set(i, s0_[i] + dt * deriv_.dS[i], e0_[i] + dt * deriv_.deps[i]))
+          leaves_set(i, predicted_S(i, dt), predicted_eps(i, dt)))
         ++outside;
     }
     if (outside == 0) {
@@ -70,8 +74,8 @@ double Simulation<PhysicsT>::leapfrog_step(double dt_limit) {
 #pragma omp parallel for schedule(static) num_threads(params_.threads)
       for (std::size_t i = 0; i < nr; ++i) {
         p_.x[i] = x0_[i] + dt * p_.v[i];
-        p_.S[i] = s0_[i] + dt * deriv_.dS[i];
-        p_.eps[i] = e0_[i] + dt * deriv_.deps[i];
+        p_.S[i] = predicted_S(i, dt);
+        p_.eps[i] = predicted_eps(i, dt);
       }
       dt_prev_ = dt;  // the switch's rise and decay over this step (prepare_stage)
       prepare_stage(true, t_ + dt);
