@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "lattice_fixtures.hpp"
 #include "relsph/solver/simulation.hpp"
 
 namespace relsph::solver::pair_sum_test {
@@ -31,13 +32,8 @@ ParticleSet<D> random_state(int side, unsigned seed) {
   ParticleSet<D> p;
   p.resize(n, false, true);
   for (std::size_t i = 0; i < n; ++i) {
-    std::size_t rest = i;
-    for (int d = 0; d < D; ++d) {
-      p.x[i][d] =
-          (static_cast<double>(rest % static_cast<std::size_t>(side)) + 0.5 + jitter(rng)) / side;
-      rest /= static_cast<std::size_t>(side);
-      p.v[i][d] = vel(rng) / D;
-    }
+    p.x[i] = lattice_test::lattice_site<D>(i, side, [&] { return jitter(rng); });
+    for (int d = 0; d < D; ++d) p.v[i][d] = vel(rng) / D;
     p.nu[i] = mass(rng) / static_cast<double>(n);
     p.N[i] = 1.0;
     p.h[i] = 1.0 / side;

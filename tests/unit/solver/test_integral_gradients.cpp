@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 
+#include "lattice_fixtures.hpp"
 #include "pair_sum_fixtures.hpp"
 #include "relsph/solver/integral_gradients.hpp"
 #include "relsph/solver/simulation.hpp"
@@ -117,11 +118,7 @@ double integral_pressure_force_error(int side) {
   ParticleSet<D> p;
   p.resize(n, false, true);
   for (std::size_t i = 0; i < n; ++i) {
-    std::size_t rest = i;
-    for (int d = 0; d < D; ++d) {
-      p.x[i][d] = (static_cast<double>(rest % static_cast<std::size_t>(side)) + 0.5) / side;
-      rest /= static_cast<std::size_t>(side);
-    }
+    p.x[i] = lattice_test::lattice_site<D>(i, side);
     p.v[i] = Vec<D>::Zero();
     p.gamma[i] = 1.0;
     p.nu[i] = 1.0 / static_cast<double>(n);

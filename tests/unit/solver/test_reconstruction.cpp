@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "lattice_fixtures.hpp"
 #include "relsph/solver/kernels.hpp"
 #include "relsph/solver/neighbours.hpp"
 #include "relsph/solver/reconstruction.hpp"
@@ -94,12 +95,7 @@ void slopes_exact_for_linear_momentum(unsigned seed) {
   ParticleSet<D> p;
   p.resize(n, false, false);
   for (std::size_t i = 0; i < n; ++i) {
-    std::size_t rest = i;
-    for (int d = 0; d < D; ++d) {
-      p.x[i][d] =
-          (static_cast<double>(rest % static_cast<std::size_t>(side)) + 0.5 + jitter(rng)) / side;
-      rest /= static_cast<std::size_t>(side);
-    }
+    p.x[i] = lattice_test::lattice_site<D>(i, side, [&] { return jitter(rng); });
     p.nu[i] = unit(rng);
     p.h[i] = smoothing(rng) / side;
     p.S[i] = Vec<D>::Constant(0.2) + g0 * p.x[i];

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "lattice_fixtures.hpp"
 #include "relsph/solver/simulation.hpp"
 #include "simulation_fixtures.hpp"
 
@@ -196,12 +197,8 @@ void multi_d_step() {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> vel(-0.3, 0.3);
   for (std::size_t i = 0; i < n; ++i) {
-    std::size_t rest = i;
-    for (int d = 0; d < D; ++d) {
-      p.x[i][d] = (rest % side + 0.5) / side;
-      rest /= side;
-      p.v[i][d] = vel(rng) / D;
-    }
+    p.x[i] = lattice_test::lattice_site<D>(i, side);
+    for (int d = 0; d < D; ++d) p.v[i][d] = vel(rng) / D;
     p.nu[i] = 1.0 / n;
     p.h[i] = 1.3 / side;
     p.N[i] = 1.0;
@@ -317,13 +314,8 @@ void multi_d_thread_independence() {
     ParticleSet<D> p;
     p.resize(n, false, true);
     for (std::size_t i = 0; i < n; ++i) {
-      std::size_t rest = i;
-      for (int d = 0; d < D; ++d) {
-        p.x[i][d] =
-            (static_cast<double>(rest % static_cast<std::size_t>(side)) + 0.5 + jitter(rng)) / side;
-        rest /= static_cast<std::size_t>(side);
-        p.v[i][d] = vel(rng) / D;
-      }
+      p.x[i] = lattice_test::lattice_site<D>(i, side, [&] { return jitter(rng); });
+      for (int d = 0; d < D; ++d) p.v[i][d] = vel(rng) / D;
       p.nu[i] = 1.0 / static_cast<double>(n);
       p.N[i] = 1.0;
       p.h[i] = 1.2 / side;
