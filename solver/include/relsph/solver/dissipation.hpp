@@ -81,7 +81,10 @@ inline void signal_speeds(double v_par, double v_perp2, double gamma, double cs,
   const double c2 = cs * cs;
   const double inv_g2 = 1.0 / (gamma * gamma);
   const double v2 = v_par * v_par + v_perp2;
-  const double root = cs * std::sqrt(inv_g2 * (inv_g2 + v_perp2 * (1.0 - c2)));
+  // Along the line of sight (v_perp2 = 0, every 1-D call) the root is cs / gamma^2: the rounded
+  // square root of a rounded square returns its argument, so this skips a sqrt and changes no bit.
+  const double root =
+      v_perp2 == 0.0 ? cs * inv_g2 : cs * std::sqrt(inv_g2 * (inv_g2 + v_perp2 * (1.0 - c2)));
   const double den = 1.0 - v2 * c2;
   lp = (v_par * (1.0 - c2) + root) / den;
   lm = (v_par * (1.0 - c2) - root) / den;

@@ -97,8 +97,11 @@ void coordinate_signal_speeds(const LocalMetric<D>& m, const Vec<D>& v, double W
   const double gee = e.dot(gi * e);
   const double root_gee = std::sqrt(gee);
   const double V_n = V_up.dot(e) / root_gee;
-  const double V2 = (W * W - 1.0) / (W * W);
-  const double V_perp2 = std::max(0.0, V2 - V_n * V_n);
+  double V_perp2 = 0.0;  // 1-D: the velocity lies along e (its square V2 - V_n^2 is round-off)
+  if constexpr (D > 1) {
+    const double V2 = (W * W - 1.0) / (W * W);
+    V_perp2 = std::max(0.0, V2 - V_n * V_n);
+  }
   signal_speeds(V_n, V_perp2, W, cs, lp, lm);
   const double scale = m.alpha * root_gee;
   const double beta_e = beta.dot(e);
