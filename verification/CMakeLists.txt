@@ -14,6 +14,7 @@ add_library(relsph_verification
   src/reference.cpp
   src/score.cpp
   src/score_input.cpp
+  src/score_relsph_ladder.cpp
   src/shard.cpp
   src/verify_schema.cpp
   src/verify_spec.cpp)

@@ -43,13 +43,6 @@ std::string safe_name(const std::string& s) {
   return out.empty() ? "external" : out;
 }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
-
 }  // namespace
 
 int run_score(const ScoreOptions& o) {
@@ -128,43 +121,8 @@ int run_score(const ScoreOptions& o) {
            : make_exact_reference(scene);
 
   // relsph's own ladder of the scene, from a relsph verify report.
-  json relsph_entry;
-  if (!o.relsph_report.empty()) {
-    const fs::path mfile = o.relsph_report / "metrics.json";
-    if (!fs::is_regular_file(mfile))
-      throw InputError("--relsph-report: " + mfile.string() + ": no such file");
-    json m;
-    try {
-      m = json::parse(read_text(mfile));
-    } catch (const json::exception& e) {
-      throw InputError(mfile.string() + ": not JSON (" + e.what() + ")");
-    }
-    if (!m.contains("scenes") || !m["scenes"].contains(scene.name)) {
-      throw InputError(mfile.string() + ": key 'scenes': no scene '" + scene.name +
-                       "' (run relsph verify --scenes " + scene.name + ")");
-    }
-    const json& sj = m["scenes"][scene.name];
-    const std::string hash = fnv1a_hex(scene.text);
-    if (sj.contains("scene_hash") && sj["scene_hash"].get<std::string>() != hash) {
-      throw InputError(mfile.string() + ": key 'scenes." + scene.name + ".scene_hash' = " +
-                       sj["scene_hash"].dump() + ": relsph verified another version of " +
-                       scene.origin + " (hash " + hash + ")");
-    }
-    json runs = json::array();
-    for (const json& r : sj.value("runs", json::array())) {
-      if (!r.contains("L1")) continue;
-      runs.push_back({{"particles", r["particles"]},
-                      {"L1", r["L1"]},
-                      {"wall_seconds", r.value("wall_seconds", 0.0)}});
-    }
-    relsph_entry = {{"report", o.relsph_report.string()},
-                    {"tier", sj.value("tier", m.value("tier", ""))},
-                    {"scene_hash_checked", sj.contains("scene_hash")},
-                    {"runs", runs},
-                    {"order", sj.value("order", json::object())},
-                    {"pairwise_order", sj.value("pairwise_order", json::object())},
-                    {"time_to_error", sj.value("time_to_error", json::object())}};
-  }
+  const json relsph_entry =
+      o.relsph_report.empty() ? json() : score_detail::relsph_ladder(o.relsph_report, scene);
 
   // ---- evaluation (nothing is written before it completes) -----------------------------------
   NormOptions no;

@@ -241,6 +241,8 @@ fs::path verify_one_run(const fs::path& dir,
   return h.report_dir;
 }
 
+void expect_refused(const ScoreOptions& o, const std::vector<std::string>& parts);
+
 TEST(Score, RelsphsOwnRunsScoreAsRelsphVerifyMeasuredThem) {
   // The mild shock tube (frozen ends, averaged cells at the jumps, graded nu) and the sine
   // advection: each run exported to CSV (17 digits: doubles round-trip) and scored as particles
@@ -286,6 +288,29 @@ TEST(Score, RelsphsOwnRunsScoreAsRelsphVerifyMeasuredThem) {
             << name << " " << input << " L1(" << f << ")";
       }
     }
+    // --relsph-report puts relsph's own ladder beside the scored one, as verify measured it; a
+    // report without the scene is refused, naming the file.
+    ScoreOptions beside;
+    beside.scene_file = dir / "scenes" / (name + ".toml");
+    beside.inputs = {h5};
+    beside.read.columns = parse_columns(
+        "x=/particles/x,rho=/particles/n,p=/particles/P,vx=/particles/v,mass=/particles/nu,"
+        "N=/particles/N,frozen=/particles/frozen");
+    beside.read.kind = "particles";
+    beside.times = {attrs.time};
+    beside.report_dir = dir / ("beside_" + name);
+    beside.report = false;
+    beside.relsph_report = verify;
+    ASSERT_EQ(run_score(beside), 0);
+    const json relsph = json::parse(read(beside.report_dir / "metrics.json"))["external"]["relsph"];
+    ASSERT_EQ(relsph["runs"].size(), 1u);
+    EXPECT_EQ(relsph["runs"][0]["particles"], run["particles"]);
+    EXPECT_EQ(relsph["runs"][0]["L1"], run["L1"]);
+    EXPECT_EQ(relsph["scene_hash_checked"], true);
+    ScoreOptions elsewhere = beside;
+    elsewhere.report_dir = dir / ("elsewhere_" + name);
+    elsewhere.relsph_report = dir / "no_report";
+    expect_refused(elsewhere, {"--relsph-report", "metrics.json", "no such file"});
   }
   fs::remove_all(dir);
 }
