@@ -29,9 +29,6 @@ SideState read_side(const Reader& r, const std::string& prefix) {
   return s;
 }
 
-// [initial]: each set-up type reads its own keys (build_scene); a key of another type would be
-// silently ignored, so it is an error naming the key, the type it belongs to and this one. The
-// placement keys serve every SPH set-up; test particles take none of them.
 // A test particle is cold dust on a geodesic, moved at the fixed step time.dt: no kernel sums, no
 // pressure, no dissipation, no Courant step. A key that would shape those is refused rather than
 // read and ignored.
@@ -55,6 +52,9 @@ void refuse_sph_keys(const Reader& r) {
   }
 }
 
+// [initial]: each set-up type reads its own keys (build_scene); a key of another type would be
+// silently ignored, so it is an error naming the key, the type it belongs to and this one. The
+// placement keys serve every SPH set-up; test particles take none of them.
 void check_initial_keys(const Reader& r, const std::string& type) {
   static const std::vector<std::string> placement{"type",  "particles", "placement",   "lattice",
                                                   "waves", "rows",      "nu_exponent", "jitter",
