@@ -174,7 +174,8 @@ template <class P>
 void BM_Density(benchmark::State& state) {
   StageFixture<P> f(state.range(0), "switch");
   for (auto _ : state) {
-    benchmark::DoNotOptimize(solve_density<typename P::Kernel, 1, P::grad_h>(f.p, f.nb, 1.0, 1));
+    benchmark::DoNotOptimize(
+        solve_density<typename P::Kernel, 1, P::grad_h>(f.p, f.nb, 1.0, 1, 0.0));
   }
   rate(state, state.range(0));
 }

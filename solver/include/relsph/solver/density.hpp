@@ -5,9 +5,18 @@
 // bisection safeguard; then the grad-h factor
 //   Omega_a = 1 - (dh_a/dN_a) sum_b nu_b dW_ab(h_a)/dh_a,   dh/dN = -h/(D N).
 // Frozen particles keep their density. Non-convergence is reported, never ignored.
+//
+// The iteration starts from h extrapolated linearly in time from the particle's last two solves
+// (ParticleSet::h_time, h_rate). The extrapolation's error is second order in the step, so it
+// saves one Newton pass where h moves fast (gauge wave at 400 particles: 3.1 -> 2.1 passes per
+// particle and stage) and ends the iteration in one pass where the step is small enough for its
+// error to fall below the tolerance (gauge wave at 10 000 particles: 2.0 -> 1.23). The guess only
+// changes where Newton's method starts: the solution is the same to the tolerance.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <sstream>
+#include <vector>
 
 #include "relsph/solver/errors.hpp"
 #include "relsph/solver/kernels.hpp"
@@ -32,12 +41,46 @@ inline constexpr double kDensityTolerance = 1e-9;
 /// during the iteration before they are gathered again.
 inline constexpr double kCandidateSlack = 1.2;
 
-/// `ranges` (one per particle, may be null; backends whose candidates can be kept only)
-/// receives each real particle's candidates, a superset of its kernel support, for reuse by the
-/// symmetric neighbour search. With `due`, only the selected particles are solved (the others keep
-/// their h, N and Omega).
+/// The starting guess of the h iteration at `time`: the last h, extrapolated along its rate
+/// when the particle has been solved at another time (a solve repeated at the same time, as when
+/// the ghosts are widened, starts from the h it found; h_time = NaN marks an h that no solve has
+/// given, whose rate is unknown). A guess that more than halves or doubles h is not trusted: the
+/// iteration then starts from the last h.
+inline double extrapolated_h(double h, double h_time, double h_rate, double time) {
+  const double since = time - h_time;
+  if (!(std::abs(since) > 0.0)) return h;
+  const double guess = h + h_rate * since;
+  return guess > 0.5 * h && guess < 2.0 * h ? guess : h;
+}
+
+/// The real particles' h and its history at a step's start, restored when the step is redone, so
+/// that a redone step starts every h iteration where the step taken directly would.
+class SmoothingLengthHistory {
+ public:
+  template <int D>
+  void save(const ParticleSet<D>& p) {
+    const auto nr = static_cast<long>(p.n_real);
+    h_.assign(p.h.begin(), p.h.begin() + nr);
+    time_.assign(p.h_time.begin(), p.h_time.begin() + nr);
+    rate_.assign(p.h_rate.begin(), p.h_rate.begin() + nr);
+  }
+  template <int D>
+  void restore(ParticleSet<D>& p) const {
+    std::copy(h_.begin(), h_.end(), p.h.begin());
+    std::copy(time_.begin(), time_.end(), p.h_time.begin());
+    std::copy(rate_.begin(), rate_.end(), p.h_rate.begin());
+  }
+
+ private:
+  std::vector<double> h_, time_, rate_;
+};
+
+/// `time` is the stage's time, for the starting guesses. `ranges` (one per particle, may be null;
+/// backends whose candidates can be kept only) receives each real particle's candidates, a
+/// superset of its kernel support, for reuse by the symmetric neighbour search. With `due`, only
+/// the selected particles are solved (the others keep their h, N and Omega).
 template <class Kernel, int D, bool GradH, class Nb>
-DensityStats solve_density(ParticleSet<D>& p, const Nb& nb, double eta, int threads,
+DensityStats solve_density(ParticleSet<D>& p, const Nb& nb, double eta, int threads, double time,
                            std::vector<typename Nb::Candidates>* ranges = nullptr,
                            const ParticleMask* due = nullptr) {
   using Ops = KernelOps<Kernel, D>;
@@ -52,7 +95,9 @@ DensityStats solve_density(ParticleSet<D>& p, const Nb& nb, double eta, int thre
     if (p.frozen[a] || !selected(due, a)) continue;
     const Vec<D> xa = p.x[a];
     const double nu_a = p.nu[a];
-    double h = p.h[a];
+    const double h_last = p.h[a];
+    const double since = time - p.h_time[a];
+    double h = extrapolated_h(h_last, p.h_time[a], p.h_rate[a], time);
     double lo = 0.0;
     double hi = 0.0;  // 0: no upper bound yet
     // Candidates within a slack of 20 % above the support: the kernels filter q >= support, and
@@ -111,6 +156,8 @@ DensityStats solve_density(ParticleSet<D>& p, const Nb& nb, double eta, int thre
     }
     p.h[a] = h;
     p.N[a] = sum;
+    if (std::abs(since) > 0.0) p.h_rate[a] = (h - h_last) / since;
+    p.h_time[a] = time;
     if constexpr (Nb::reuses_candidates) {
       if (ranges) (*ranges)[a] = range;
     }

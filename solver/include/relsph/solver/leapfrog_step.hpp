@@ -37,6 +37,7 @@ double Simulation<PhysicsT>::leapfrog_step(double dt_limit) {
   x0_.assign(p_.x.begin(), p_.x.begin() + static_cast<long>(nr));
   s0_.assign(p_.S.begin(), p_.S.begin() + static_cast<long>(nr));
   e0_.assign(p_.eps.begin(), p_.eps.begin() + static_cast<long>(nr));
+  h0_.save(p_);
   s_half_.resize(nr);
   e_half_.resize(nr);
   const double dt_prev = dt_prev_;
@@ -93,6 +94,7 @@ double Simulation<PhysicsT>::leapfrog_step(double dt_limit) {
     std::copy(x0_.begin(), x0_.end(), p_.x.begin());
     std::copy(s0_.begin(), s0_.end(), p_.S.begin());
     std::copy(e0_.begin(), e0_.end(), p_.eps.begin());
+    h0_.restore(p_);
     if constexpr (with_K) {
       std::copy(k0_.begin(), k0_.end(), p_.K.begin());
       switch_ = switch_start_;

@@ -75,6 +75,11 @@ struct ParticleSet {
   std::vector<double> y;   ///< enthalpy excess w - 1
   std::vector<double> cs;  ///< sound speed
   std::vector<double> K;   ///< dissipation parameter (evolving K only)
+  // The smoothing length's history, for the starting guess of the next h iteration
+  // (density.hpp): the time of the last solve (NaN: h was set, not solved) and the rate dh/dt
+  // between the last two.
+  std::vector<double> h_time;
+  std::vector<double> h_rate;
   // Bookkeeping.
   std::vector<std::int64_t> id;  ///< ghosts: -1
   std::vector<std::uint8_t> frozen;
@@ -103,6 +108,8 @@ struct ParticleSet {
     f(FieldInfo{"y", G::State, O::Always, false, true, false}, s.y);
     f(FieldInfo{"cs", G::State, O::Always, false, true, false}, s.cs);
     f(FieldInfo{"K", G::State, O::EvolvingK, false, true, true}, s.K);
+    f(FieldInfo{"h_time", G::None, O::Always, false, true, false}, s.h_time);
+    f(FieldInfo{"h_rate", G::None, O::Always, false, true, false}, s.h_rate);
     f(FieldInfo{"frozen", G::Build, O::Always, false, true, true}, s.frozen);
     f(FieldInfo{"id", G::None, O::Always, false, true, true}, s.id);
     f(FieldInfo{"source", G::None, O::Always, false, false, false}, s.source);

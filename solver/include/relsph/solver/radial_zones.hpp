@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <exception>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -101,6 +102,8 @@ void Simulation<PhysicsT>::drive_layer_density() {
     const PointState<D> q = driven_state_(p_.x[i]);
     p_.N[i] = q.N;
     p_.h[i] = params_.eta * std::pow(p_.nu[i] / q.N, 1.0 / D);
+    p_.h_time[i] = std::numeric_limits<double>::quiet_NaN();  // set, not solved (density.hpp)
+    p_.h_rate[i] = 0.0;
     p_.P[i] = q.P;
     p_.v[i] = q.v;
     p_.gamma[i] = q.W;

@@ -24,6 +24,7 @@ double Simulation<PhysicsT>::runge_kutta_step(double dt_limit) {
   x0_.assign(p_.x.begin(), p_.x.begin() + static_cast<long>(nr));
   s0_.assign(p_.S.begin(), p_.S.begin() + static_cast<long>(nr));
   e0_.assign(p_.eps.begin(), p_.eps.begin() + static_cast<long>(nr));
+  h0_.save(p_);
   double dt = 0.0;
   double dt_cap = dt_limit;
   for (int attempt = 0;; ++attempt) {
@@ -84,6 +85,7 @@ double Simulation<PhysicsT>::runge_kutta_step(double dt_limit) {
     std::copy(x0_.begin(), x0_.end(), p_.x.begin());
     std::copy(s0_.begin(), s0_.end(), p_.S.begin());
     std::copy(e0_.begin(), e0_.end(), p_.eps.begin());
+    h0_.restore(p_);
     dt_cap = 0.5 * dt;
     if (attempt > 60) {
       std::ostringstream msg;

@@ -236,7 +236,10 @@ class Simulation {
     // Density of the initial positions; frozen particles keep the N they were given.
     const std::vector<double> profile_density(p_.N.begin(),
                                               p_.N.begin() + static_cast<long>(p_.n_real));
-    prepare_density();
+    // The placed h has no history: the first solve starts from it (density.hpp).
+    std::fill(p_.h_time.begin(), p_.h_time.end(), std::numeric_limits<double>::quiet_NaN());
+    std::fill(p_.h_rate.begin(), p_.h_rate.end(), 0.0);
+    prepare_density(t_);
     update_metric(t_);
     conserved_from_primitives<Physics>(eos_, p_, metric_points_.points(),
                                        params_.thermal_from_profile ? &profile_density : nullptr);
@@ -274,7 +277,7 @@ class Simulation {
 
   // Stage preparation (stage_preparation.hpp): ghosts, density and h, primitives, pair lists.
   Reach reach() const;
-  void prepare_density(const ParticleMask* due = nullptr);
+  void prepare_density(double stage_time, const ParticleMask* due = nullptr);
   void recover_primitives(const ParticleMask* due = nullptr);
   /// `block` (block time steps): only its due particles' density and primitives, and the switch
   /// of its active ones (stage_preparation.hpp).
@@ -354,6 +357,7 @@ class Simulation {
   std::vector<V> x0_;  ///< block steps: the state at each particle's step start
   std::vector<V> s0_;
   std::vector<double> e0_;
+  SmoothingLengthHistory h0_;  ///< Runge-Kutta and one-step leapfrog: h at the step's start
   BlockSchedule schedule_;
   bool in_cycle_ = false;
   ParticleMask active_;                   ///< the particles whose step ends at this event

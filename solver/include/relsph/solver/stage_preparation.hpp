@@ -17,7 +17,7 @@ Reach Simulation<PhysicsT>::reach() const {
 // Ghosts depend on h (their reach) and h on the ghosts (the density sums): the ghosts are made
 // with a margin over the reach of the previous h, and made again, wider, if the new h needs it.
 template <class PhysicsT>
-void Simulation<PhysicsT>::prepare_density(const ParticleMask* due) {
+void Simulation<PhysicsT>::prepare_density(double stage_time, const ParticleMask* due) {
   Reach have = reach();
   for (int attempt = 0;; ++attempt) {
     const double margin = 1.25 * (1 << attempt);
@@ -40,7 +40,7 @@ void Simulation<PhysicsT>::prepare_density(const ParticleMask* due) {
     if constexpr (Neighbours<D>::reuses_candidates)
       ranges_.assign(p_.size(), typename Neighbours<D>::Candidates{});
     const DensityStats stats = solve_density<Kernel, D, Physics::grad_h>(
-        p_, nb_, params_.eta, params_.threads,
+        p_, nb_, params_.eta, params_.threads, stage_time,
         Neighbours<D>::reuses_candidates ? &ranges_ : nullptr, due);
     counters_.density_iterations += stats.iterations;
     const Reach need = reach();
@@ -76,7 +76,7 @@ bool Simulation<PhysicsT>::prepare_stage(bool first_stage, double stage_time, bo
                                          const BlockMasks* block) {
   const ParticleMask* due = block ? block->due : nullptr;
   if (driven_state_) drive_layer_density();
-  prepare_density(due);
+  prepare_density(stage_time, due);
   update_metric(stage_time);
   if (driven_state_) drive_layer_state();
   if constexpr (curved) {
