@@ -1,6 +1,7 @@
 // Throughput of the SR-SPH hot paths (Google Benchmark), reported as particle updates per second:
 // the neighbour sort, the density/h iteration, the conservative-to-primitive recovery, the force
-// loop, and whole steps, for 1e3 to 1e6 particles, M4 and Wendland C2, dissipation on and off.
+// loop, and whole steps, for 1e3 to 1e6 particles, M4 and Wendland C2, dissipation on and off;
+// whole steps on the curved metrics against flat space, and one metric evaluation.
 // The state is the mild shock tube (SPEC.md §5, uniform spacing) shortly after the start, so
 // that the shock, contact and rarefaction are all present.
 //
@@ -216,6 +217,21 @@ void BM_NeighbourSort(benchmark::State& state) {
   rate(state, state.range(0));
 }
 
+// One metric evaluation at a 1-D particle (metric_at), by the general split (block inversions)
+// or read off the diagonal (FromDiagonal, what the solver takes for a diagonal metric).
+template <class M, bool FromDiagonal>
+void BM_MetricAt(benchmark::State& state) {
+  const M metric{};
+  const long points = state.range(0);
+  for (auto _ : state) {
+    for (long i = 0; i < points; ++i) {
+      const Vec<1> x(1e-3 * static_cast<double>(i));
+      benchmark::DoNotOptimize(metric_at<M, 1, FromDiagonal>(metric, 0.1, x));
+    }
+  }
+  rate(state, points);
+}
+
 using M4Switch = Physics<1, CubicSpline, IdealGasEos, SwitchedDissipation, true>;
 using M4Constant = Physics<1, CubicSpline, IdealGasEos, ConstantDissipation, true>;
 using M4None = Physics<1, CubicSpline, IdealGasEos, NoDissipation, true>;
@@ -317,6 +333,18 @@ int main(int argc, char** argv) {
       ->Apply(small_sizes);
   benchmark::RegisterBenchmark("Recovery/ideal", BM_Recovery<M4Switch>)->Apply(small_sizes);
   benchmark::RegisterBenchmark("NeighbourSort", BM_NeighbourSort)->Apply(small_sizes);
+  benchmark::RegisterBenchmark("MetricAt/gauge_wave/general", BM_MetricAt<GaugeWave, false>)
+      ->Arg(1000)
+      ->MinTime(g_min_time);
+  benchmark::RegisterBenchmark("MetricAt/gauge_wave/diagonal", BM_MetricAt<GaugeWave, true>)
+      ->Arg(1000)
+      ->MinTime(g_min_time);
+  benchmark::RegisterBenchmark("MetricAt/static_lapse/general", BM_MetricAt<StaticLapse, false>)
+      ->Arg(1000)
+      ->MinTime(g_min_time);
+  benchmark::RegisterBenchmark("MetricAt/static_lapse/diagonal", BM_MetricAt<StaticLapse, true>)
+      ->Arg(1000)
+      ->MinTime(g_min_time);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

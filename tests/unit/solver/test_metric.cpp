@@ -65,6 +65,57 @@ TEST(Metric, DualDerivativesMatchFiniteDifferences) {
   expect_derivatives_match_differences(KerrSchild{1.0, 0.9}, 0.0, {4.0, -3.0, 1.5});
 }
 
+// A metric that declares itself diagonal has no off-diagonal components anywhere, and its split
+// read off the diagonal (metric_at's fast path) equals the general one (block inversions).
+template <class M, int D>
+void expect_diagonal_split_is_the_general_one(const M& m, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> coordinate(-1.3, 1.7);
+  for (int trial = 0; trial < 50; ++trial) {
+    const double t = coordinate(rng);
+    Eigen::Matrix<double, D, 1> x;
+    for (int d = 0; d < D; ++d) x[d] = coordinate(rng);
+    Eigen::Vector3d x3 = Eigen::Vector3d::Zero();
+    x3.head<D>() = x;
+    const MetricComponents<double> g = plain_components(m, t, x3);
+    for (std::size_t i = 0; i < 4; ++i) {
+      for (std::size_t j = 0; j < 4; ++j) {
+        if (i != j) {
+          EXPECT_EQ(g[i][j], 0.0) << M::name << " g_" << i << j;
+        }
+      }
+    }
+    const LocalMetric<D> fast = metric_at<M, D, true>(m, t, x);
+    const LocalMetric<D> general = metric_at<M, D, false>(m, t, x);
+    const double tol = 1e-15;
+    EXPECT_NEAR(fast.alpha, general.alpha, tol * general.alpha) << M::name << " D=" << D;
+    EXPECT_NEAR(fast.sqrt_gamma, general.sqrt_gamma, tol * general.sqrt_gamma) << M::name;
+    for (int i = 0; i < D; ++i) {
+      EXPECT_NEAR(fast.beta[i], general.beta[i], tol) << M::name;
+      for (int j = 0; j < D; ++j)
+        EXPECT_NEAR(fast.gamma_inv(i, j), general.gamma_inv(i, j), 2 * tol) << M::name;
+    }
+    for (std::size_t l = 0; l <= D; ++l) {
+      EXPECT_NEAR(fast.dlog_sqrt_minus_g[l], general.dlog_sqrt_minus_g[l], 1e-14) << M::name;
+      EXPECT_EQ(fast.dg[l], general.dg[l]) << M::name;
+    }
+    EXPECT_EQ(fast.g, general.g) << M::name;
+  }
+}
+
+TEST(Metric, DiagonalMetricsSplitAsTheGeneralFormulaDoes) {
+  static_assert(is_diagonal_metric<GaugeWave>() && is_diagonal_metric<StaticLapse>());
+  static_assert(!is_diagonal_metric<KerrSchild>());
+  std::mt19937_64 rng(17);
+  const GaugeWave gw{0.5, 0.7};
+  const StaticLapse sl{0.3, 0.4};
+  expect_diagonal_split_is_the_general_one<GaugeWave, 1>(gw, rng);
+  expect_diagonal_split_is_the_general_one<GaugeWave, 2>(gw, rng);
+  expect_diagonal_split_is_the_general_one<GaugeWave, 3>(gw, rng);
+  expect_diagonal_split_is_the_general_one<StaticLapse, 1>(sl, rng);
+  expect_diagonal_split_is_the_general_one<StaticLapse, 2>(sl, rng);
+  expect_diagonal_split_is_the_general_one<StaticLapse, 3>(sl, rng);
+}
+
 TEST(Metric, GaugeWaveSplit) {
   const GaugeWave gw{0.1, 1.0};
   const double t = 0.3, x = 0.2;

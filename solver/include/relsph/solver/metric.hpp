@@ -61,10 +61,24 @@ struct LocalMetric {
   double sqrt_minus_g() const { return alpha * sqrt_gamma; }
 };
 
+/// Whether a metric declares itself diagonal (`static constexpr bool is_diagonal = true`):
+/// g_mu_nu = 0 for mu != nu everywhere, so no shift and orthogonal axes. metric_at then reads the
+/// 3+1 split off the diagonal instead of inverting blocks (the same values to round-off;
+/// tests/unit/solver/test_metric.cpp compares both paths and checks the off-diagonal zeros).
+template <class M>
+constexpr bool is_diagonal_metric() {
+  if constexpr (requires { M::is_diagonal; }) {
+    return M::is_diagonal;
+  } else {
+    return false;
+  }
+}
+
 /// Evaluates a curved metric at (t, x) (x: the run's D coordinates; the others are 0), with
 /// dual numbers seeded in t and the D coordinates. The transverse coordinates enter sqrt(-g)
-/// through the diagonal of their block.
-template <class M, int D>
+/// through the diagonal of their block. FromDiagonal = false takes the general split for any
+/// metric (the tests compare it with the diagonal one).
+template <class M, int D, bool FromDiagonal = is_diagonal_metric<M>()>
 LocalMetric<D> metric_at(const M& metric, double t, const Eigen::Matrix<double, D, 1>& x) {
   using T = Dual<D + 1>;
   std::array<double, 3> xs{0.0, 0.0, 0.0};
@@ -79,6 +93,20 @@ LocalMetric<D> metric_at(const M& metric, double t, const Eigen::Matrix<double, 
       for (int l = 0; l <= D; ++l)
         m.dg[static_cast<std::size_t>(l)](i, j) = gij.d[static_cast<std::size_t>(l)];
     }
+  }
+  if constexpr (FromDiagonal) {
+    // alpha^2 = -g_tt, beta = 0, gamma^ii = 1/g_ii, and d ln sqrt(-g) = (1/2) sum d g_mm / g_mm.
+    m.alpha = std::sqrt(-m.g(0, 0));
+    double det_gamma = 1.0;
+    for (std::size_t k = 1; k < 4; ++k) det_gamma *= c[k][k].v;
+    m.sqrt_gamma = std::sqrt(det_gamma);
+    for (int i = 0; i < D; ++i) m.gamma_inv(i, i) = 1.0 / m.g(i + 1, i + 1);
+    for (std::size_t l = 0; l <= D; ++l) {
+      double sum = 0.0;
+      for (std::size_t k = 0; k < 4; ++k) sum += c[k][k].d[l] / c[k][k].v;
+      m.dlog_sqrt_minus_g[l] = 0.5 * sum;
+    }
+    return m;
   }
   const Eigen::Matrix<double, D, D> gamma = m.g.template bottomRightCorner<D, D>();
   m.gamma_inv = gamma.inverse();
@@ -108,6 +136,7 @@ struct GaugeWave {
   static constexpr const char* name = "gauge_wave";
   static constexpr bool is_flat = false;
   static constexpr bool is_static = false;
+  static constexpr bool is_diagonal = true;
   double amplitude = 0.1;   ///< A
   double wavelength = 1.0;  ///< d
   static bool dimension_allowed(int) { return true; }
@@ -130,6 +159,7 @@ struct StaticLapse {
   static constexpr const char* name = "static_lapse";
   static constexpr bool is_flat = false;
   static constexpr bool is_static = true;
+  static constexpr bool is_diagonal = true;
   double lapse_amplitude = 0.1;   ///< a
   double radial_amplitude = 0.2;  ///< b
   static bool dimension_allowed(int) { return true; }
