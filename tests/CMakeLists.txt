@@ -37,6 +37,7 @@ add_executable(relsph_solver_tests
   unit/solver/test_run.cpp
   unit/solver/test_scene.cpp
   unit/solver/test_simulation.cpp
+  unit/solver/test_density_iteration.cpp
   unit/solver/test_leapfrog.cpp
   unit/solver/test_block_steps.cpp
   unit/solver/test_time_step.cpp)

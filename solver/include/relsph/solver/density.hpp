@@ -41,14 +41,16 @@ inline constexpr double kDensityTolerance = 1e-9;
 /// during the iteration before they are gathered again.
 inline constexpr double kCandidateSlack = 1.2;
 
-/// The starting guess of the h iteration at `time`: the last h, extrapolated along its rate
-/// when the particle has been solved at another time (a solve repeated at the same time, as when
-/// the ghosts are widened, starts from the h it found; h_time = NaN marks an h that no solve has
-/// given, whose rate is unknown). A guess that more than halves or doubles h is not trusted: the
-/// iteration then starts from the last h.
-inline double extrapolated_h(double h, double h_time, double h_rate, double time) {
-  const double since = time - h_time;
-  if (!(std::abs(since) > 0.0)) return h;
+/// Whether a particle last solved `since` ago has a rate to extrapolate along: not when it was
+/// solved at this time already (as when the ghosts are widened), nor when no solve gave its h
+/// (h_time = NaN, so `since` is NaN).
+inline bool extrapolates(double since) { return std::abs(since) > 0.0; }
+
+/// The starting guess of the h iteration: the last h, extrapolated along its rate over the time
+/// `since` the last solve where extrapolates(since). A guess that more than halves or doubles h
+/// is not trusted: the iteration then starts from the last h.
+inline double extrapolated_h(double h, double h_rate, double since) {
+  if (!extrapolates(since)) return h;
   const double guess = h + h_rate * since;
   return guess > 0.5 * h && guess < 2.0 * h ? guess : h;
 }
@@ -97,7 +99,7 @@ DensityStats solve_density(ParticleSet<D>& p, const Nb& nb, double eta, int thre
     const double nu_a = p.nu[a];
     const double h_last = p.h[a];
     const double since = time - p.h_time[a];
-    double h = extrapolated_h(h_last, p.h_time[a], p.h_rate[a], time);
+    double h = extrapolated_h(h_last, p.h_rate[a], since);
     double lo = 0.0;
     double hi = 0.0;  // 0: no upper bound yet
     // Candidates within a slack of 20 % above the support: the kernels filter q >= support, and
@@ -156,7 +158,7 @@ DensityStats solve_density(ParticleSet<D>& p, const Nb& nb, double eta, int thre
     }
     p.h[a] = h;
     p.N[a] = sum;
-    if (std::abs(since) > 0.0) p.h_rate[a] = (h - h_last) / since;
+    if (extrapolates(since)) p.h_rate[a] = (h - h_last) / since;
     p.h_time[a] = time;
     if constexpr (Nb::reuses_candidates) {
       if (ranges) (*ranges)[a] = range;
