@@ -28,6 +28,8 @@ add_executable(relsph_solver_tests
   unit/solver/test_dissipation_switch.cpp
   unit/solver/test_kernels.cpp
   unit/solver/test_metric.cpp
+  unit/solver/test_boosted_metric.cpp
+  unit/solver/test_moving_hole.cpp
   unit/solver/test_neighbours.cpp
   unit/solver/test_pair_sums.cpp
   unit/solver/test_radial_zones.cpp
@@ -42,7 +44,9 @@ add_executable(relsph_solver_tests
   unit/solver/test_block_steps.cpp
   unit/solver/test_time_step.cpp)
 target_link_libraries(relsph_solver_tests PRIVATE relsph::solver GTest::gtest_main relsph_warnings)
-target_compile_definitions(relsph_solver_tests PRIVATE RELSPH_SCENE_DIR="${PROJECT_SOURCE_DIR}/verification/scenes")
+target_compile_definitions(relsph_solver_tests PRIVATE
+  RELSPH_SCENE_DIR="${PROJECT_SOURCE_DIR}/verification/scenes"
+  RELSPH_STRESS_SCENE_DIR="${PROJECT_SOURCE_DIR}/verification/stress")
 gtest_discover_tests(relsph_solver_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 # Its own executable: it replaces the global operator new to count allocations.
 add_executable(relsph_allocation_tests unit/solver/test_allocations.cpp)
@@ -70,7 +74,8 @@ add_executable(relsph_verification_tests unit/verification/test_michel_setup.cpp
 target_link_libraries(relsph_verification_tests PRIVATE relsph::verification GTest::gtest_main
                                                        relsph_warnings)
 target_compile_definitions(relsph_verification_tests PRIVATE
-  RELSPH_SCENE_DIR="${PROJECT_SOURCE_DIR}/verification/scenes")
+  RELSPH_SCENE_DIR="${PROJECT_SOURCE_DIR}/verification/scenes"
+  RELSPH_STRESS_SCENE_DIR="${PROJECT_SOURCE_DIR}/verification/stress")
 gtest_discover_tests(relsph_verification_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 # relsph score and sharded verification: files and shards made by the tests, a few runs of at
 # most 400 particles (seconds), and the command's exit status on bad input.

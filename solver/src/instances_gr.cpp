@@ -1,5 +1,5 @@
 // Configurations on a fixed curved background (metric.hpp): 1-D planar metrics and Kerr–Schild
-// (test particles in 1-D and 2-D, SPH in 3-D).
+// (test particles in 1-D and 2-D, SPH in 3-D about a hole at rest or moving).
 #include "relsph/solver/instances.hpp"
 #include "relsph/solver/run_impl.hpp"
 
@@ -17,6 +17,8 @@ std::vector<Configuration> configurations_gr() {
       // SPH about a Schwarzschild hole in 3-D (Michel accretion).
       configuration<3, CubicSpline, IdealGasEos, SwitchedDissipation, true, KerrSchild>(),
       configuration<3, CubicSpline, IdealGasEos, NoDissipation, true, KerrSchild>(),
+      // The same about a moving hole (the boosted Michel inflow of the stress suite).
+      configuration<3, CubicSpline, IdealGasEos, NoDissipation, true, BoostedKerrSchild>(),
   };
 }
 

@@ -244,7 +244,7 @@ ParticleSet<D> place_particles_multi_d(const Scene& scene, const InitialProfile&
     // The Michel inflow's shells (radial_inflow.hpp); the scene reader allows them in 3-D only.
     if constexpr (D == 3) {
       const ShellLayout layout = michel_shells(scene, count);
-      x = shell_points(layout, in.seed);
+      x = michel_on_first_slice(scene, shell_points(layout, in.seed));
       nu.assign(x.size(), layout.nu);
     } else {
       throw InputError(scene.origin + ": key 'initial.placement' = 'shells' is 3-D only");

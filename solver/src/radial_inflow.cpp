@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -47,10 +48,24 @@ MichelInflow::MichelInflow(double gamma, double K, double sonic_radius, double m
   dlog_r_ = span / static_cast<double>(cells);
   // Two points beyond each end, so that every interval has a centred four-point stencil.
   log_u_.resize(cells + 5);
+  std::vector<double> r_dt_dr(log_u_.size());  // d(fall time)/d ln r = r / v^r at the nodes
   for (std::size_t k = 0; k < log_u_.size(); ++k) {
     const double r = std::exp(log_r_min_ + (static_cast<double>(k) - 2.0) * dlog_r_);
-    log_u_[k] = std::log(-solve(r).ur);
+    const Radial q = solve(r);
+    log_u_[k] = std::log(-q.ur);
+    r_dt_dr[k] = r / q.vr();
   }
+  // The fall time on the nodes 1 .. size - 2 (the interpolation's stencils reach no further):
+  // each interval integrated over the cubic through its four nodes, then offset to 0 at r_c.
+  fall_time_.assign(log_u_.size(), 0.0);
+  for (std::size_t k = 1; k + 2 < log_u_.size(); ++k) {
+    fall_time_[k + 1] =
+        fall_time_[k] +
+        dlog_r_ / 24.0 * (13.0 * (r_dt_dr[k] + r_dt_dr[k + 1]) - r_dt_dr[k - 1] - r_dt_dr[k + 2]);
+  }
+  fall_time_[0] = fall_time_[1] - 0.5 * dlog_r_ * (r_dt_dr[0] + r_dt_dr[1]);
+  const double at_sonic = interpolate(fall_time_, sonic_radius);
+  for (double& t : fall_time_) t -= at_sonic;
 }
 
 double MichelInflow::bernoulli_excess(double r, double u) const {
@@ -128,6 +143,12 @@ MichelInflow::Radial MichelInflow::solve(double r) const {
 }
 
 MichelInflow::Radial MichelInflow::at(double r) const {
+  return state(r, std::exp(interpolate(log_u_, r)));
+}
+
+double MichelInflow::fall_time(double r) const { return interpolate(fall_time_, r); }
+
+double MichelInflow::interpolate(const std::vector<double>& table, double r) const {
   const double s = (std::log(r) - log_r_min_) / dlog_r_ + 2.0;  // index on the table
   const double last = static_cast<double>(log_u_.size()) - 3.0;
   if (!(s >= 2.0 - 1e-9 && s <= last + 1e-9)) {
@@ -143,36 +164,67 @@ MichelInflow::Radial MichelInflow::at(double r) const {
   const double w1 = (t + 1.0) * (t - 1.0) * (t - 2.0) / 2.0;
   const double w2 = -(t + 1.0) * t * (t - 2.0) / 2.0;
   const double w3 = (t + 1.0) * t * (t - 1.0) / 6.0;
-  const double log_u =
-      w0 * log_u_[k - 1] + w1 * log_u_[k] + w2 * log_u_[k + 1] + w3 * log_u_[k + 2];
-  return state(r, std::exp(log_u));
+  return w0 * table[k - 1] + w1 * table[k] + w2 * table[k + 1] + w3 * table[k + 2];
 }
 
 double MichelInflow::accretion_rate() const { return 4.0 * std::numbers::pi * flux_; }
 
-template <int D>
-PointProfile<D> michel_point_profile(const Scene& scene) {
+namespace {
+// The scene's flow in the hole's rest frame, tabulated from a step's travel inside the absorbing
+// radius (particles are removed at the start of the step after they cross it, and near the
+// singularity a step covers much of the radius) out to where the shells' particles can start
+// (about a moving hole they are moved outwards by less than |V| r_max, michel_on_first_slice).
+std::shared_ptr<const MichelInflow> rest_flow(const Scene& scene) {
   const InitialState& in = scene.initial;
   const RadialZones& z = scene.domain.zones;
-  // Particles are removed at the start of the step after they cross absorb_radius, so the flow
-  // is needed a step's travel inside it (near the singularity a step covers much of the radius).
   const double inner = 0.1 * (z.absorb > 0.0 ? std::min(z.absorb, in.r_min) : in.r_min);
-  const auto flow = std::make_shared<const MichelInflow>(scene.gamma, in.K, in.sonic_radius,
-                                                         scene.metric.mass, inner, in.r_max);
-  return [flow](const Vec<D>& x) {
-    const double r = x.norm();
+  const double outer = in.r_max * (1.0 + std::sqrt(z.motion.speed2()));
+  return std::make_shared<const MichelInflow>(scene.gamma, in.K, in.sonic_radius, scene.metric.mass,
+                                              inner, outer);
+}
+}  // namespace
+
+template <int D>
+DrivenState<D> michel_state(const Scene& scene) {
+  const auto flow = rest_flow(scene);
+  const LorentzBoost boost = scene.domain.zones.motion;
+  if (boost.identity()) {
+    return [flow](double, const Vec<D>& x) {
+      const double r = x.norm();
+      const MichelInflow::Radial q = flow->at(r);
+      return PointState<D>{q.N(), q.P, q.ut, Vec<D>(q.vr() * x / r)};
+    };
+  }
+  return [flow, boost](double t, const Vec<D>& x) {
+    std::array<double, 4> e{t, 0.0, 0.0, 0.0};
+    for (int d = 0; d < D; ++d) e[static_cast<std::size_t>(d) + 1] = x[d];
+    const std::array<double, 4> rest = boost.to_rest(e);
+    const double r = std::sqrt(rest[1] * rest[1] + rest[2] * rest[2] + rest[3] * rest[3]);
     const MichelInflow::Radial q = flow->at(r);
-    return PointState<D>{q.N(), q.P, q.ut, Vec<D>(q.vr() * x / r)};
+    const double radial = q.ur / r;
+    const std::array<double, 4> u =
+        boost.to_computing<double>({q.ut, radial * rest[1], radial * rest[2], radial * rest[3]});
+    Vec<D> v;
+    for (int d = 0; d < D; ++d) v[d] = u[static_cast<std::size_t>(d) + 1] / u[0];
+    return PointState<D>{u[0] * q.n, q.P, u[0], v};
   };
 }
 
+template <int D>
+PointProfile<D> michel_point_profile(const Scene& scene) {
+  const DrivenState<D> state = michel_state<D>(scene);
+  return [state](const Vec<D>& x) { return state(0.0, x); };
+}
+
+template DrivenState<2> michel_state<2>(const Scene&);
+template DrivenState<3> michel_state<3>(const Scene&);
 template PointProfile<2> michel_point_profile<2>(const Scene&);
 template PointProfile<3> michel_point_profile<3>(const Scene&);
 
 ShellLayout michel_shells(const Scene& scene, long count) {
   const InitialState& in = scene.initial;
-  const PointProfile<3> state = michel_point_profile<3>(scene);
-  const auto density = [&](double r) { return state(Vec<3>(r, 0.0, 0.0)).N; };
+  const auto flow = rest_flow(scene);
+  const auto density = [&](double r) { return flow->at(r).N(); };
   // The baryons in [lo, hi]: 3-point Gauss–Legendre on 8 pieces (the profile is smooth).
   const auto baryons = [&](double lo, double hi) {
     constexpr double kNodes[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
@@ -238,6 +290,76 @@ std::vector<Vec<3>> shell_points(const ShellLayout& layout, long seed) {
     }
   }
   return x;
+}
+
+std::vector<Vec<3>> michel_on_first_slice(const Scene& scene, const std::vector<Vec<3>>& points) {
+  const LorentzBoost& boost = scene.domain.zones.motion;
+  if (boost.identity()) return points;
+  const auto flow = rest_flow(scene);
+  const InitialState& in = scene.initial;
+  const double lo_table = 0.1 * std::min(scene.domain.zones.absorb, in.r_min);
+  const double hi_table = in.r_max * (1.0 + std::sqrt(boost.speed2()));
+  std::vector<Vec<3>> out;
+  out.reserve(points.size());
+  for (const Vec<3>& x0 : points) {
+    const double r0 = x0.norm();
+    const Vec<3> e = x0 / r0;
+    const double ve =
+        boost.velocity[0] * e[0] + boost.velocity[1] * e[1] + boost.velocity[2] * e[2];
+    const double t0 = flow->fall_time(r0);
+    // G(r) = fall_time(r) - fall_time(r0) + (V.e) r falls with r (G' = 1/v^r + V.e < 0), and
+    // G(r0) = (V.e) r0: the root lies outwards for V.e > 0, inwards otherwise. Newton's method,
+    // kept inside the bracket by bisection.
+    const auto G = [&](double r) { return flow->fall_time(r) - t0 + ve * r; };
+    double lo = ve > 0.0 ? r0 : lo_table;
+    double hi = ve > 0.0 ? hi_table : r0;
+    if (ve <= 0.0 && G(lo) < 0.0) continue;  // falls inside the table: long absorbed
+    if (ve > 0.0 && G(hi) > 0.0) {
+      std::ostringstream msg;
+      msg << "Michel inflow about a moving hole: the particle at r = " << r0
+          << " would start beyond r = " << hi_table << " on the slice t = 0";
+      throw NumericalError(msg.str());
+    }
+    double r = r0;
+    bool converged = false;
+    for (int it = 0; it < 100 && !converged; ++it) {
+      const double g = G(r);
+      if (g == 0.0) {
+        converged = true;
+        break;
+      }
+      (g > 0.0 ? lo : hi) = r;
+      double next = r - g / (1.0 / flow->at(r).vr() + ve);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      converged = std::abs(next - r) <= 1e-14 * r || hi - lo <= 1e-14 * r;
+      r = next;
+    }
+    if (!converged) {
+      std::ostringstream msg;
+      msg << "Michel inflow about a moving hole: no start on the slice t = 0 found for the "
+             "particle at r = "
+          << r0;
+      throw NumericalError(msg.str());
+    }
+    if (r < scene.domain.zones.absorb) continue;
+    const std::array<double, 4> event =
+        boost.to_computing<double>({-ve * r, r * e[0], r * e[1], r * e[2]});
+    const Vec<3> x(event[1], event[2], event[3]);
+    for (std::size_t d = 0; d < 3; ++d) {
+      const Axis& ax = scene.domain.axis[d];
+      if (x[static_cast<int>(d)] < ax.min || x[static_cast<int>(d)] > ax.max) {
+        std::ostringstream msg;
+        msg << scene.origin << ": a Michel particle starts at "
+            << "xyz"[d] << " = " << x[static_cast<int>(d)] << ", outside the box [" << ax.min
+            << ", " << ax.max << "] (domain."
+            << "xyz"[d] << "min/"
+            << "xyz"[d] << "max)";
+        throw InputError(msg.str());
+      }
+    }
+    out.push_back(x);
+  }
+  return out;
 }
 
 }  // namespace relsph::solver

@@ -1,4 +1,5 @@
 // [metric] of a scene: the metric type and its parameters (scene_internal.hpp).
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -12,13 +13,17 @@ namespace scene_detail {
 // flat scene) are errors.
 void read_metric(Scene& s, const Reader& r) {
   MetricParams& m = s.metric;
-  m.type = r.choice("metric.type", "minkowski",
-                    {"minkowski", "gauge_wave", "static_lapse", "kerr_schild"});
+  m.type =
+      r.choice("metric.type", "minkowski",
+               {"minkowski", "gauge_wave", "static_lapse", "kerr_schild", "boosted_kerr_schild"});
   require(s.integrator != "leapfrog" || m.type == "minkowski", r, "time.integrator",
           "'leapfrog' is built for flat space only (metric.type = '" + m.type + "')");
-  for (const std::string type : {"minkowski", "gauge_wave", "static_lapse", "kerr_schild"}) {
+  const std::vector<std::string>& own = metric_parameter_names(m.type);
+  for (const std::string type :
+       {"minkowski", "gauge_wave", "static_lapse", "kerr_schild", "boosted_kerr_schild"}) {
     if (type == m.type) continue;
     for (const auto& k : metric_parameter_names(type)) {
+      if (std::find(own.begin(), own.end(), k) != own.end()) continue;
       const std::string path = "metric." + k;
       require(!r.find(path), r, path,
               "belongs to metric.type = '" + type + "', not '" + m.type + "'");
@@ -43,6 +48,23 @@ void read_metric(Scene& s, const Reader& r) {
   require(m.type != "kerr_schild" || s.dimension > 1 || m.spin == 0.0, r, "metric.spin",
           "a 1-D run on the x axis needs spin 0 (frame dragging moves it off the axis)");
   const InitialState& in = s.initial;
+  if (m.type == "boosted_kerr_schild") {
+    const std::vector<double> v = r.numbers("metric.velocity");
+    require(v.size() == 3, r, "metric.velocity",
+            "needs 3 components (the hole's velocity in the computing frame)");
+    double v2 = 0.0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      require(std::isfinite(v[k]), r, "metric.velocity", "components must be finite");
+      m.velocity[k] = v[k];
+      v2 += v[k] * v[k];
+    }
+    require(v2 < 1.0, r, "metric.velocity", "the hole's speed |V| must be < 1");
+    s.domain.zones.motion.velocity = m.velocity;  // the radial zones move with the hole
+    require(s.dimension == 3, r, "physics.dimension",
+            "the boosted Kerr–Schild hole is set up for 3-D runs");
+    require(in.type == "michel", r, "initial.type",
+            "the boosted Kerr–Schild hole is set up for its Michel inflow ('michel') so far");
+  }
   require(in.type != "stationary" || m.type == "static_lapse", r, "initial.type",
           "'stationary' is the equilibrium of metric.type = 'static_lapse'");
   if (m.type == "gauge_wave") {
@@ -80,10 +102,11 @@ void read_metric(Scene& s, const Reader& r) {
             "the static lapse has period 1: the x extent must be periodic and a whole number of "
             "periods");
   }
-  require(in.type != "michel" || (m.type == "kerr_schild" && m.spin == 0.0), r,
-          in.type == "michel" && m.type == "kerr_schild" ? "metric.spin" : "metric.type",
-          "a Michel inflow falls onto a Schwarzschild hole: metric.type = 'kerr_schild' with "
-          "spin 0");
+  const bool kerr_schild = m.type == "kerr_schild" || m.type == "boosted_kerr_schild";
+  require(in.type != "michel" || (kerr_schild && m.spin == 0.0), r,
+          in.type == "michel" && kerr_schild ? "metric.spin" : "metric.type",
+          "a Michel inflow falls onto a Schwarzschild hole: metric.type = 'kerr_schild' (or "
+          "'boosted_kerr_schild') with spin 0");
   if (in.type == "michel") {
     // Particles are placed outside the horizon, where the flow starts; inside it they fall on.
     require(in.r_min > 2.0 * m.mass, r, "initial.r_min",
@@ -116,6 +139,20 @@ void read_metric(Scene& s, const Reader& r) {
     require(std::isfinite(z.outer) && z.outer < in.r_max, r, "domain.outer_radius",
             "is required for a Michel inflow and must lie inside initial.r_max (the shells "
             "beyond it are the reservoir)");
+    // A moving hole: the shells out to r_max about it where it starts and where it ends the run
+    // (a hole at rest: scene_initial.cpp checks the box against initial.r_max).
+    const char* ends[3][2] = {{"domain.xmin", "domain.xmax"},
+                              {"domain.ymin", "domain.ymax"},
+                              {"domain.zmin", "domain.zmax"}};
+    for (std::size_t d = 0; d < 3 && m.type == "boosted_kerr_schild"; ++d) {
+      const Axis& ax = s.domain.axis[d];
+      const double travel = m.velocity[d] * s.t_end;
+      const std::string path = "(the hole moves to " + std::to_string(travel) + " along it)";
+      require(ax.min <= std::min(0.0, travel) - in.r_max, r, ends[d][0],
+              "the shells out to initial.r_max must stay in the box " + path);
+      require(ax.max >= std::max(0.0, travel) + in.r_max, r, ends[d][1],
+              "the shells out to initial.r_max must stay in the box " + path);
+    }
   }
   if (in.type == "stationary") {
     require(s.eos == "ideal", r, "physics.eos",
@@ -130,7 +167,8 @@ const std::vector<std::string>& metric_parameter_names(const std::string& type) 
       {"minkowski", {}},
       {"gauge_wave", {"amplitude", "wavelength"}},
       {"static_lapse", {"lapse_amplitude", "radial_amplitude"}},
-      {"kerr_schild", {"mass", "spin"}}};
+      {"kerr_schild", {"mass", "spin"}},
+      {"boosted_kerr_schild", {"mass", "spin", "velocity"}}};
   const auto it = names.find(type);
   if (it == names.end()) throw InputError("unknown metric type '" + type + "'");
   return it->second;
@@ -144,7 +182,14 @@ std::vector<std::pair<std::string, double>> metric_parameters(const MetricParams
                                              {"mass", m.mass},
                                              {"spin", m.spin}};
   std::vector<std::pair<std::string, double>> out;
-  for (const auto& key : metric_parameter_names(m.type)) out.emplace_back(key, values.at(key));
+  for (const auto& key : metric_parameter_names(m.type)) {
+    if (key == "velocity") {  // a vector: one attribute per component
+      for (std::size_t d = 0; d < 3; ++d)
+        out.emplace_back(std::string("velocity_") + "xyz"[d], m.velocity[d]);
+    } else {
+      out.emplace_back(key, values.at(key));
+    }
+  }
   return out;
 }
 

@@ -115,7 +115,8 @@ const Schema& scene_schema() {
                          {"lapse_amplitude", number()},
                          {"radial_amplitude", number()},
                          {"mass", number()},
-                         {"spin", number()}});
+                         {"spin", number()},
+                         {"velocity", {Kind::NumberArray, nullptr}}});
     // [verify] is the harness's: its keys are checked by verification/src/verify_schema.cpp.
     s["verify"] = opaque();
     return s;

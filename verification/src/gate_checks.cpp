@@ -31,26 +31,21 @@ double accretion_rate_deviation(const solver::ParticleTable& state, double time,
                                 const PointReference& reference, double r_min, double r_max) {
   const auto d = static_cast<std::size_t>(state.dimension);
   // The accretion rate -4 pi r^2 N* v^r (baryons crossing the sphere r per unit time; the
-  // radial flux of the current N* v^i, sqrt(-g) = 1 in Kerr–Schild coordinates), averaged over
-  // the region's volume, against the exact one over the same volumes: signed.
+  // radial flux of the current N* v^i, sqrt(-g) = 1 in Kerr–Schild coordinates, in the hole's
+  // rest frame: PointReference::radial_flux), averaged over the region's volume, against the
+  // exact one over the same volumes: signed.
   double measured = 0.0;
   double exact = 0.0;
   for (std::size_t i = 0; i < state.count; ++i) {
-    double r2 = 0.0;
-    for (std::size_t k = 0; k < d; ++k) r2 += state.x[i * d + k] * state.x[i * d + k];
-    const double r = std::sqrt(r2);
-    if (state.frozen[i] || r < r_min || r > r_max) continue;
     const double* x = &state.x[i * d];
+    const double r = reference.radius(x, state.dimension, time);
+    if (state.frozen[i] || r < r_min || r > r_max) continue;
     const PointSample ref = reference.at(x, state.dimension, time);
-    double vr = 0.0;
-    double vr_ref = 0.0;
-    for (std::size_t k = 0; k < d; ++k) {
-      vr += state.v[i * d + k] * x[k] / r;
-      vr_ref += ref.v[k] * x[k] / r;
-    }
     const double volume = state.nu[i] / state.N[i];
-    measured += volume * r * r * state.N[i] * vr;
-    exact += volume * r * r * ref.N() * vr_ref;
+    measured += volume * reference.radial_flux(x, state.dimension, time, state.N[i], state.n[i],
+                                               &state.v[i * d]);
+    exact +=
+        volume * reference.radial_flux(x, state.dimension, time, ref.N(), ref.rho, ref.v.data());
   }
   if (exact == 0.0) throw solver::InputError("plateau check: no particles with |x| in the region");
   return measured / exact - 1.0;

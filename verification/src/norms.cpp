@@ -114,12 +114,6 @@ ErrorNorms l1_errors(const solver::ParticleTable& state, const Weights& weights,
 }
 
 namespace {
-double radius_of(const solver::ParticleTable& state, std::size_t i) {
-  const auto d = static_cast<std::size_t>(state.dimension);
-  double r2 = 0.0;
-  for (std::size_t k = 0; k < d; ++k) r2 += state.x[i * d + k] * state.x[i * d + k];
-  return std::sqrt(r2);
-}
 double point_field(const PointSample& s, const std::string& f) {
   if (f == "N") return s.N();
   if (f == "n") return s.rho;
@@ -136,7 +130,7 @@ ErrorNorms l1_errors_at_points(const solver::ParticleTable& state, double time,
   ErrorNorms out;
   for (std::size_t i = 0; i < state.count; ++i) {
     if (options.exclude_frozen && state.frozen[i]) continue;
-    const double r = radius_of(state, i);
+    const double r = reference.radius(&state.x[i * d], state.dimension, time);
     if (r < options.region_min || r > options.region_max) continue;
     const double vol = state.nu[i] / state.N[i];
     const PointSample ref = reference.at(&state.x[i * d], state.dimension, time);
@@ -174,7 +168,7 @@ double plateau_deviation_at_points(const solver::ParticleTable& state, double ti
   double sum = 0.0;
   long count = 0;
   for (std::size_t i = 0; i < state.count; ++i) {
-    const double r = radius_of(state, i);
+    const double r = reference.radius(&state.x[i * d], state.dimension, time);
     if (state.frozen[i] || r < r_min || r > r_max) continue;
     const double value = field == "N" ? state.N[i] : field == "n" ? state.n[i] : state.P[i];
     sum += std::abs(

@@ -9,6 +9,7 @@
 #include "relsph/exact/michel.hpp"
 #include "relsph/solver/radial_inflow.hpp"
 #include "relsph/solver/scene.hpp"
+#include "relsph/solver/vector.hpp"
 #include "relsph/verification/gate_checks.hpp"
 #include "relsph/verification/reference.hpp"
 
@@ -88,6 +89,38 @@ TEST(MichelSetUp, TheAccretionRateCheckMeasuresTheRadialFlux) {
   const PointSample q = ref->at(xs[0], 3, 0.0);
   EXPECT_NEAR(-4.0 * std::numbers::pi * 49.0 * q.N() * q.v[0] / oracle.accretion_rate(), 1.0,
               1e-12);
+}
+
+// About a moving hole (verification/stress/michel_boosted.toml) the harness's reference boosts
+// the oracle's flow with its own Lorentz matrix, the solver its table's with lorentz_boost.hpp:
+// the two agree at events all over the flow and at several times, on the rest-frame radius that
+// the regions measure, and on the accretion rate through the hole's rest-frame spheres.
+TEST(MichelSetUp, AboutAMovingHoleTheReferenceIsTheSolversBoostedFlow) {
+  const solver::Scene scene =
+      solver::load_scene(std::string(RELSPH_STRESS_SCENE_DIR) + "/michel_boosted.toml");
+  const std::unique_ptr<PointReference> ref = make_point_reference(scene);
+  const solver::DrivenState<3> flow = solver::michel_state<3>(scene);
+  const exact::MichelAccretion oracle(4.0 / 3.0, 8.0, 1.0, 1.0);
+  const double xs[6][3] = {{7.0, 0.0, 0.0},   {-9.0, 2.0, 0.0},   {3.0, 4.0, 5.0},
+                           {15.0, -6.0, 2.0}, {-3.0, 0.5, -11.0}, {0.0, 0.0, 20.0}};
+  for (const double t : {0.0, 4.0, 17.5}) {
+    for (const auto& x0 : xs) {
+      const double x[3] = {x0[0] + 0.5 * t, x0[1], x0[2]};  // about the moving hole
+      const PointSample q = ref->at(x, 3, t);
+      const solver::PointState<3> s = flow(t, solver::Vec<3>(x[0], x[1], x[2]));
+      EXPECT_NEAR(s.N / s.W / q.rho, 1.0, 1e-10) << "t = " << t << ", x0 = " << x0[0];
+      EXPECT_NEAR(s.P / q.p, 1.0, 2e-10);
+      EXPECT_NEAR(s.W / q.W, 1.0, 1e-12);
+      for (int d = 0; d < 3; ++d) EXPECT_NEAR(s.v[d], q.v[static_cast<std::size_t>(d)], 1e-10);
+      const double r = ref->radius(x, 3, t);
+      EXPECT_NEAR(r, scene.domain.zones.radius<3>(t, solver::Vec<3>(x[0], x[1], x[2])), 1e-12 * r);
+      if (t > 0.0) {  // the hole has moved from the origin: |x| is not the radius
+        EXPECT_GT(std::abs(r - std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2])), 1e-3);
+      }
+      const double flux = ref->radial_flux(x, 3, t, q.N(), q.rho, q.v.data());
+      EXPECT_NEAR(-4.0 * std::numbers::pi * flux / oracle.accretion_rate(), 1.0, 1e-12);
+    }
+  }
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "relsph/solver/errors.hpp"
+#include "relsph/solver/lorentz_boost.hpp"
 #include "relsph/solver/particles.hpp"
 
 namespace relsph::solver {
@@ -59,17 +60,35 @@ struct Axis {
   }
 };
 
-/// The spherical zones of a radial flow about the origin (domain.inner_radius, outer_radius,
+/// The spherical zones of a radial flow about its centre (domain.inner_radius, outer_radius,
 /// absorb_radius; radial_inflow.hpp): particles at r < inner or r > outer are driven, at every
 /// stage, by the scene's stationary state at their position (the flow's boundary conditions; the
 /// outer layer is the reservoir that feeds the inflow); particles at r < absorb are removed at
-/// the start of a step. Inactive by default.
+/// the start of a step. The centre is the origin, or a hole moving with the boost `motion`
+/// (metric.type = boosted_kerr_schild): then r is the distance in the hole's rest frame.
+/// Inactive by default.
 struct RadialZones {
   double inner = 0.0;
   double outer = std::numeric_limits<double>::infinity();
   double absorb = 0.0;
+  LorentzBoost motion;  ///< of the centre, which passes the origin at t = 0
   bool active() const { return inner > 0.0 || std::isfinite(outer) || absorb > 0.0; }
   bool driven(double r) const { return r < inner || r > outer; }
+  /// The position of x at time t relative to the centre, in the centre's rest frame.
+  template <int D>
+  std::array<double, 3> relative(double t, const Vec<D>& x) const {
+    std::array<double, 4> e{t, 0.0, 0.0, 0.0};
+    for (int d = 0; d < D; ++d) e[static_cast<std::size_t>(d) + 1] = x[d];
+    if (!motion.identity()) e = motion.to_rest(e);
+    return {e[1], e[2], e[3]};
+  }
+  /// The radius of x at time t (|x| about a centre at rest).
+  template <int D>
+  double radius(double t, const Vec<D>& x) const {
+    if (motion.identity()) return x.norm();
+    const std::array<double, 3> r = relative<D>(t, x);
+    return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  }
 };
 
 struct Domain {

@@ -21,6 +21,7 @@
 #include <string>
 
 #include "relsph/solver/dual.hpp"
+#include "relsph/solver/lorentz_boost.hpp"
 
 namespace relsph::solver {
 
@@ -209,6 +210,25 @@ struct KerrSchild {
     }
     g[0][0] = g[0][0] - T(1.0);
     for (std::size_t i = 1; i < 4; ++i) g[i][i] = g[i][i] + T(1.0);
+  }
+};
+
+/// A Kerr–Schild hole moving with constant velocity V through the computing frame (the boosted
+/// Kerr–Schild metric): the rest-frame metric of KerrSchild, hole at the origin there, carried
+/// through the Lorentz boost (lorentz_boost.hpp; the hole is at x = V t). g = eta + f l l keeps its
+/// form, with l boosted, so sqrt(-g) stays 1; it depends on t, so the d_t g energy source acts.
+/// Set up for 3-D runs (a boost off the axis or plane of a lower-dimensional run would break its
+/// symmetry).
+struct BoostedKerrSchild {
+  static constexpr const char* name = "boosted_kerr_schild";
+  static constexpr bool is_flat = false;
+  static constexpr bool is_static = false;
+  KerrSchild hole;     ///< mass and spin, in the hole's rest frame
+  LorentzBoost boost;  ///< the hole's velocity
+  static bool dimension_allowed(int dimension) { return dimension == 3; }
+  template <class T>
+  void components(const T& t, const T& x, const T& y, const T& z, MetricComponents<T>& g) const {
+    boosted_components(hole, boost, t, x, y, z, g);
   }
 };
 

@@ -21,4 +21,9 @@ struct PointState {
 template <int D>
 using PointProfile = std::function<PointState<D>(const Vec<D>&)>;
 
+/// A state given at events (t, x): what driven layers take (stationary about a hole at rest, and
+/// moving with a moving one).
+template <int D>
+using DrivenState = std::function<PointState<D>(double, const Vec<D>&)>;
+
 }  // namespace relsph::solver

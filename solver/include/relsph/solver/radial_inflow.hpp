@@ -47,6 +47,10 @@ class MichelInflow {
   Radial solve(double r) const;
   /// The rest mass crossing any sphere per unit time, 4 pi n |u^r| r^2.
   double accretion_rate() const;
+  /// The Kerr–Schild time a fluid element takes to fall from the sonic radius to r in
+  /// [r_min, r_max]: the integral of dr/v^r from r_c to r (negative outside r_c), integrated on
+  /// the table (fourth order in its step) and interpolated as the flow is.
+  double fall_time(double r) const;
   double sonic_radius() const { return r_c_; }
 
  private:
@@ -59,13 +63,22 @@ class MichelInflow {
   double mass_ = 1.0;
   double flux_ = 0.0;       // F = n u r^2
   double bernoulli_ = 0.0;  // B
+  double interpolate(const std::vector<double>& table, double r) const;
+
   double log_r_min_ = 0.0;
   double dlog_r_ = 0.0;
-  std::vector<double> log_u_;  // ln u on the grid of ln r
+  std::vector<double> log_u_;      // ln u on the grid of ln r
+  std::vector<double> fall_time_;  // fall_time on the same grid
 };
 
-/// The Michel flow of the scene (initial.type = michel) at points of its D-dimensional box:
-/// N*, P and the coordinate velocity, radial about the origin.
+/// The Michel flow of the scene (initial.type = michel) at events of its D-dimensional box: N*,
+/// P, u^t (as W) and the coordinate velocity, radial about the hole. About a moving hole
+/// (metric.type = boosted_kerr_schild) the stationary flow of its rest frame is boosted
+/// (lorentz_boost.hpp): n and P are the rest-frame flow's at the rest-frame radius, u^mu is its
+/// u'^mu boosted, and N* = u^t n (sqrt(-g) = 1 in both frames).
+template <int D>
+DrivenState<D> michel_state(const Scene& scene);
+/// The same at t = 0, for the placement.
 template <int D>
 PointProfile<D> michel_point_profile(const Scene& scene);
 
@@ -92,5 +105,14 @@ ShellLayout michel_shells(const Scene& scene, long count);
 /// The particles of the layout: each shell a Fibonacci lattice turned by a uniformly random
 /// rotation (drawn from `seed`), so that the shells do not line up.
 std::vector<Vec<3>> shell_points(const ShellLayout& layout, long seed);
+
+/// About a moving hole, the shells' particles where their world lines cross the computing
+/// frame's slice t = 0. The layout holds at rest-frame time t' = 0; the slice t = 0 is the
+/// rest-frame slice t' = -V.x', so a particle at r0 on the direction e is moved along its stream
+/// line to the radius r where the fall time from r0 equals -(V.e) r (one root: the fall time
+/// falls faster than 1/|v^r| > 1 while (V.e) r changes by less), and boosted to the computing
+/// frame. Particles that reach the absorbing radius are left out (the first step would remove
+/// them). About a hole at rest: the points as they are.
+std::vector<Vec<3>> michel_on_first_slice(const Scene& scene, const std::vector<Vec<3>>& points);
 
 }  // namespace relsph::solver

@@ -1,16 +1,18 @@
 #pragma once
 // The radial zones of Simulation (included at the end of simulation.hpp; geometry.hpp,
-// RadialZones): the boundaries of a radial flow about the origin.
+// RadialZones): the boundaries of a radial flow about its centre (the origin, or a moving hole:
+// radii are then rest-frame distances from it at the time they are taken).
 //   - At the start of every step, the particles inside the absorbing radius are removed (counted
 //     in RunCounters::absorbed), and every particle is flagged driven or not by its radius: a
 //     particle of the outer reservoir that has crossed the outer radius inwards becomes an SPH
 //     particle, and one that has crossed the inner radius becomes driven.
-//   - At every stage, a driven particle takes the stationary state at its position: N* and h
+//   - At every stage, a driven particle takes the exact state at its event (t, x): N* and h
 //     before the density sums (drive_layer_density), and (S, eps) with the primitives once the
 //     stage's metric is known (drive_layer_state). Its position follows the integrator with that
 //     velocity, so it moves on the flow's stream line to the integrator's order.
 // Driven particles are frozen particles whose state is not their initial one: everything else
 // (no rates, no time-step limit, no switch) is what frozen particles already have.
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <exception>
@@ -28,18 +30,27 @@ void Simulation<PhysicsT>::apply_radial_zones() {
     throw std::logic_error("Simulation: radial zones without a driven state (drive_layers_with)");
   const std::size_t nr = p_.n_real;
   keep_.assign(nr, 1);
-  for (std::size_t i = 0; i < nr; ++i) keep_[i] = p_.x[i].norm() >= z.absorb ? 1 : 0;
+  for (std::size_t i = 0; i < nr; ++i) keep_[i] = z.radius<D>(t_, p_.x[i]) >= z.absorb ? 1 : 0;
   counters_.absorbed += static_cast<long>(order_.remove(p_, keep_, [&](const auto& apply) {
     if constexpr (with_K) switch_.for_each_field(apply);
   }));
-  double r_far = 0.0;
-  double h_far = 0.0;
+  // The outermost particle in each of six cones about the centre's axes (the inflow runs
+  // through the reservoir alike in every direction about a hole at rest; about a moving one the
+  // computing frame's time slices it unevenly).
+  std::array<double, 6> r_far{};
+  std::array<double, 6> h_far{};
   for (std::size_t i = 0; i < p_.n_real; ++i) {
-    const double r = p_.x[i].norm();
+    const std::array<double, 3> rel = z.relative<D>(t_, p_.x[i]);
+    const double r = z.radius<D>(t_, p_.x[i]);
     p_.frozen[i] = z.driven(r) ? 1 : 0;
-    if (r > r_far) {
-      r_far = r;
-      h_far = p_.h[i];
+    std::size_t cone = 0;
+    for (std::size_t d = 1; d < static_cast<std::size_t>(D); ++d) {
+      if (std::abs(rel[d]) > std::abs(rel[cone])) cone = d;
+    }
+    cone = 2 * cone + (rel[cone] < 0.0 ? 1 : 0);
+    if (r > r_far[cone]) {
+      r_far[cone] = r;
+      h_far[cone] = p_.h[i];
     }
     // An SPH particle needs driven neighbours across its whole support inside the inner radius.
     if (!p_.frozen[i] && r - Kernel::support * p_.h[i] < z.absorb) {
@@ -52,12 +63,15 @@ void Simulation<PhysicsT>::apply_radial_zones() {
     }
   }
   // The outer reservoir moves inwards with the flow: it must cover the supports of the SPH
-  // particles at the outer radius for the whole run.
-  if (std::isfinite(z.outer) && r_far < z.outer + Kernel::support * h_far) {
+  // particles at the outer radius for the whole run, in every direction.
+  for (std::size_t c = 0; c < 2 * static_cast<std::size_t>(D) && std::isfinite(z.outer); ++c) {
+    if (r_far[c] >= z.outer + Kernel::support * h_far[c]) continue;
+    const char axis = "xyz"[c / 2];
     std::ostringstream msg;
     msg << "the outer driven layer has run out at t = " << t_ << " (step " << steps_
-        << "): its outermost particle is at r = " << r_far << ", within a kernel support ("
-        << Kernel::support * h_far << ") of domain.outer_radius = " << z.outer
+        << "): its outermost particle towards " << (c % 2 ? "-" : "+") << axis
+        << " is at r = " << r_far[c] << ", within a kernel support (" << Kernel::support * h_far[c]
+        << ") of domain.outer_radius = " << z.outer
         << "; place the shells further out (initial.r_max) or end the run earlier";
     throw NumericalError(msg.str());
   }
@@ -70,25 +84,27 @@ void Simulation<PhysicsT>::apply_radial_zones() {
 // it (apply_radial_zones checks that), while the flow it would take inside may lie beyond the
 // profile's range or near the singularity.
 template <class PhysicsT>
-bool Simulation<PhysicsT>::drives(std::size_t i) const {
-  return p_.frozen[i] && p_.x[i].norm() >= params_.domain.zones.absorb;
+bool Simulation<PhysicsT>::drives(std::size_t i, double time) const {
+  const RadialZones& z = params_.domain.zones;
+  return p_.frozen[i] && z.radius<D>(time, p_.x[i]) >= z.absorb;
 }
 
 template <class PhysicsT>
 template <class F>
-void Simulation<PhysicsT>::for_each_driven(const char* what, F&& f) {
+void Simulation<PhysicsT>::for_each_driven(const char* what, double time, F&& f) {
   const std::size_t nr = p_.n_real;
   std::string error;
 #pragma omp parallel for schedule(static) num_threads(params_.threads)
   for (std::size_t i = 0; i < nr; ++i) {
-    if (!drives(i)) continue;
+    if (!drives(i, time)) continue;
     try {
       f(i);
     } catch (const std::exception& e) {
       std::ostringstream msg;
       msg.precision(17);
-      msg << "driven layer (" << what << ") at t = " << t_ << ", step " << steps_ << ": particle "
-          << p_.id[i] << " at r = " << p_.x[i].norm() << ": " << e.what();
+      msg << "driven layer (" << what << ") at t = " << time << ", step " << steps_ << ": particle "
+          << p_.id[i] << " at r = " << params_.domain.zones.radius<D>(time, p_.x[i]) << ": "
+          << e.what();
 #pragma omp critical
       if (error.empty()) error = msg.str();
     }
@@ -97,9 +113,9 @@ void Simulation<PhysicsT>::for_each_driven(const char* what, F&& f) {
 }
 
 template <class PhysicsT>
-void Simulation<PhysicsT>::drive_layer_density() {
-  for_each_driven("density", [&](std::size_t i) {
-    const PointState<D> q = driven_state_(p_.x[i]);
+void Simulation<PhysicsT>::drive_layer_density(double time) {
+  for_each_driven("density", time, [&](std::size_t i) {
+    const PointState<D> q = driven_state_(time, p_.x[i]);
     p_.N[i] = q.N;
     p_.h[i] = params_.eta * std::pow(p_.nu[i] / q.N, 1.0 / D);
     p_.h_time[i] = std::numeric_limits<double>::quiet_NaN();  // set, not solved (density.hpp)
@@ -111,8 +127,8 @@ void Simulation<PhysicsT>::drive_layer_density() {
 }
 
 template <class PhysicsT>
-void Simulation<PhysicsT>::drive_layer_state() {
-  for_each_driven("state", [&](std::size_t i) {
+void Simulation<PhysicsT>::drive_layer_state(double time) {
+  for_each_driven("state", time, [&](std::size_t i) {
     const LocalMetric<D>* m = nullptr;
     if constexpr (curved) m = &metric_points_.points()[i];
     conserved_from_primitive<Physics>(eos_, p_, i, m, p_.N[i]);

@@ -207,7 +207,7 @@ RunResult run_configuration(const Scene& scene, const RunOptions& options) {
       Simulation<Physics> sim(make_eos<typename Physics::Eos>(scene), params, std::move(initial),
                               make_metric<typename Physics::Metric>(scene));
       if constexpr (D > 1) {
-        if (params.domain.zones.active()) sim.drive_layers_with(michel_point_profile<D>(scene));
+        if (params.domain.zones.active()) sim.drive_layers_with(michel_state<D>(scene));
       }
       const Totals<D> t0 = sim.totals();
       // The vortex's angular momentum about its centre, which moves with the boost.

@@ -133,20 +133,24 @@ struct InitialState {
 
 /// The fixed background metric ([metric]; metric.hpp has the line elements). G = c = M = 1.
 struct MetricParams {
-  std::string type = "minkowski";  ///< minkowski | gauge_wave | static_lapse | kerr_schild
-  double amplitude = 0.1;          ///< gauge_wave: A in H = 1 - A sin(2 pi (x - t)/d)
-  double wavelength = 1.0;         ///< gauge_wave: d
-  double lapse_amplitude = 0.1;    ///< static_lapse: a in alpha = 1 + a sin(2 pi x)
-  double radial_amplitude = 0.2;   ///< static_lapse: b in B = 1 + b cos(2 pi x)
-  double mass = 1.0;               ///< kerr_schild: M
-  double spin = 0.0;               ///< kerr_schild: a = J/M, |a| <= M
+  /// minkowski | gauge_wave | static_lapse | kerr_schild | boosted_kerr_schild (which takes the
+  /// keys of kerr_schild and velocity)
+  std::string type = "minkowski";
+  double amplitude = 0.1;         ///< gauge_wave: A in H = 1 - A sin(2 pi (x - t)/d)
+  double wavelength = 1.0;        ///< gauge_wave: d
+  double lapse_amplitude = 0.1;   ///< static_lapse: a in alpha = 1 + a sin(2 pi x)
+  double radial_amplitude = 0.2;  ///< static_lapse: b in B = 1 + b cos(2 pi x)
+  double mass = 1.0;              ///< kerr_schild: M
+  double spin = 0.0;              ///< kerr_schild: a = J/M, |a| <= M
+  std::array<double, 3> velocity{0.0, 0.0, 0.0};  ///< boosted_kerr_schild: the hole's, |V| < 1
   bool flat() const { return type == "minkowski"; }
 };
 
 /// The keys of [metric] that each metric type takes (read by the scene parser; written as the
 /// "metric.<key>" attributes of the particle files).
 const std::vector<std::string>& metric_parameter_names(const std::string& type);
-/// The active metric's parameters, (key, value) in metric_parameter_names order.
+/// The active metric's parameters, (key, value) in metric_parameter_names order (a vector key,
+/// `velocity`, as one entry per component: velocity_x, velocity_y, velocity_z).
 std::vector<std::pair<std::string, double>> metric_parameters(const MetricParams& metric);
 
 struct Scene {

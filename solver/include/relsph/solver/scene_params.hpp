@@ -43,6 +43,10 @@ Metric make_metric(const Scene& scene) {
   } else if constexpr (std::is_base_of_v<KerrSchild, Metric>) {
     m.mass = scene.metric.mass;
     m.spin = scene.metric.spin;
+  } else if constexpr (std::is_base_of_v<BoostedKerrSchild, Metric>) {
+    m.hole.mass = scene.metric.mass;
+    m.hole.spin = scene.metric.spin;
+    m.boost.velocity = scene.metric.velocity;
   } else {
     (void)scene;
   }

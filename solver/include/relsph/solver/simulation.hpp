@@ -140,10 +140,10 @@ class Simulation {
     initialise_from_primitives();
   }
 
-  /// Radial flows (Domain::zones): the stationary state that the particles of the driven
-  /// layers take at their position at every stage (radial_inflow.hpp). Needed, and only
+  /// Radial flows (Domain::zones): the exact state that the particles of the driven layers take
+  /// at their event (t, x) at every stage (radial_inflow.hpp). Needed, and only
   /// accepted, when the domain has zones.
-  void drive_layers_with(PointProfile<D> state) {
+  void drive_layers_with(DrivenState<D> state) {
     if (!params_.domain.zones.active())
       throw InputError("driven layers need the radial zones of domain.inner_radius/outer_radius");
     if (leapfrog_) throw InputError("driven layers are built for the Runge-Kutta integrators");
@@ -269,11 +269,11 @@ class Simulation {
 
   // Radial zones (radial_zones.hpp): removal inside the absorbing radius and the driven layers.
   void apply_radial_zones();
-  bool drives(std::size_t i) const;  ///< frozen, outside the absorbing radius
+  bool drives(std::size_t i, double time) const;  ///< frozen, outside the absorbing radius
   template <class F>
-  void for_each_driven(const char* what, F&& f);
-  void drive_layer_density();
-  void drive_layer_state();
+  void for_each_driven(const char* what, double time, F&& f);
+  void drive_layer_density(double time);
+  void drive_layer_state(double time);
 
   // Stage preparation (stage_preparation.hpp): ghosts, density and h, primitives, pair lists.
   Reach reach() const;
@@ -381,8 +381,8 @@ class Simulation {
   std::vector<double> radius_;
   std::vector<typename Neighbours<D>::Candidates> ranges_;
   ParticleOrder<D> order_;
-  PointProfile<D> driven_state_;  ///< radial flows: the driven layers' state (else empty)
-  ParticleMask keep_;             ///< scratch: the particles apply_radial_zones keeps
+  DrivenState<D> driven_state_;  ///< radial flows: the driven layers' state (else empty)
+  ParticleMask keep_;            ///< scratch: the particles apply_radial_zones keeps
   double t_ = 0.0;
   double dt_prev_ = 0.0;
   long steps_ = 0;

@@ -75,10 +75,10 @@ template <class PhysicsT>
 bool Simulation<PhysicsT>::prepare_stage(bool first_stage, double stage_time, bool check_admissible,
                                          const BlockMasks* block) {
   const ParticleMask* due = block ? block->due : nullptr;
-  if (driven_state_) drive_layer_density();
+  if (driven_state_) drive_layer_density(stage_time);
   prepare_density(stage_time, due);
   update_metric(stage_time);
-  if (driven_state_) drive_layer_state();
+  if (driven_state_) drive_layer_state(stage_time);
   if constexpr (curved) {
     if (check_admissible && !metric_points_.admissible(p_, params_.threads)) return false;
   } else {

@@ -2,6 +2,7 @@
 // Exact references for the scenes (SPEC.md §4), built from a scene's initial state with the
 // exact/ library, and the "finest run" reference of self-convergence scenes.
 #include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,6 +60,25 @@ class PointReference {
   virtual ~PointReference() = default;
   virtual std::string name() const = 0;
   virtual PointSample at(const double* x, int dimension, double t) const = 0;
+  /// The radius that [verify] region and the radial gates measure: |x| about the origin, or the
+  /// rest-frame distance from a moving centre.
+  virtual double radius(const double* x, int dimension, double t) const {
+    (void)t;
+    double r2 = 0.0;
+    for (int d = 0; d < dimension; ++d) r2 += x[d] * x[d];
+    return std::sqrt(r2);
+  }
+  /// r^2 N* v^r about the centre, in its rest frame, of the state (N*, n, v) at (x, t): the
+  /// baryons per unit time and solid angle that cross the sphere there (sqrt(-g) = 1). About the
+  /// origin: r^2 N* v.x/r.
+  virtual double radial_flux(const double* x, int dimension, double t, double N, double n,
+                             const double* v) const {
+    (void)n;
+    const double r = radius(x, dimension, t);
+    double vr = 0.0;
+    for (int d = 0; d < dimension; ++d) vr += v[d] * x[d] / r;
+    return r * r * N * vr;
+  }
 };
 
 /// True for the references evaluated at points (vortex, noh): their scenes are not planar.
