@@ -149,6 +149,18 @@ ErrorNorms l1_errors_at_points(const solver::ParticleTable& state, double time,
     }
     err["v"] += vol * std::sqrt(dv2);
     mag["v"] += vol * std::sqrt(v2);
+    if (reference.radial()) {
+      // u^r = r^2 n u^r / (r^2 n) from the radial flux (in the centre's rest frame).
+      const double* x = &state.x[i * d];
+      const double ur =
+          reference.radial_flux(x, state.dimension, time, state.N[i], state.n[i], &state.v[i * d]) /
+          (r * r * state.n[i]);
+      const double ur_ref =
+          reference.radial_flux(x, state.dimension, time, ref.N(), ref.rho, ref.v.data()) /
+          (r * r * ref.rho);
+      err["ur"] += vol * std::abs(ur - ur_ref);
+      mag["ur"] += vol * std::abs(ur_ref);
+    }
     volume += vol;
     ++out.particles_measured;
   }

@@ -98,6 +98,7 @@ class MichelReference final : public PointReference {
     for (int d = 0; d < dimension; ++d) out.v[static_cast<std::size_t>(d)] = u[d + 1] / u[0];
     return out;
   }
+  bool radial() const override { return true; }
   double radius(const double* x, int dimension, double t) const override {
     if (!moving_) return PointReference::radius(x, dimension, t);
     return (to_rest_ * event(x, dimension, t)).tail<3>().norm();

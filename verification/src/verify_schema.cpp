@@ -17,9 +17,9 @@ using solver::schema::table_array;
 namespace {
 solver::schema::Key make_verify_schema() {
   // Field names any reference measures; read_verify_spec refuses those its own does not.
-  const Schema fields{{"N", number()},   {"n", number()}, {"v", number()},
-                      {"vt", number()},  {"P", number()}, {"u", number()},
-                      {"eps", number()}, {"x", number()}, {"r", number()}};
+  const Schema fields{{"N", number()}, {"n", number()}, {"v", number()},   {"vt", number()},
+                      {"P", number()}, {"u", number()}, {"eps", number()}, {"x", number()},
+                      {"r", number()}, {"ur", number()}};
   Schema bound = fields;
   bound["particles"] = integer();
   const Schema drift{{"baryons", number()},

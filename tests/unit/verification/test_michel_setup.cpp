@@ -11,6 +11,7 @@
 #include "relsph/solver/scene.hpp"
 #include "relsph/solver/vector.hpp"
 #include "relsph/verification/gate_checks.hpp"
+#include "relsph/verification/norms.hpp"
 #include "relsph/verification/reference.hpp"
 
 namespace relsph::verification {
@@ -89,6 +90,53 @@ TEST(MichelSetUp, TheAccretionRateCheckMeasuresTheRadialFlux) {
   const PointSample q = ref->at(xs[0], 3, 0.0);
   EXPECT_NEAR(-4.0 * std::numbers::pi * 49.0 * q.N() * q.v[0] / oracle.accretion_rate(), 1.0,
               1e-12);
+}
+
+// "ur", the radial four-velocity W v^r: a particle whose velocity is off radially by delta has
+// |u^r - exact| = delta |u^r|; across the radius it has none (L1(v) sees both), and the region
+// is measured on the rest-frame radius.
+TEST(MichelSetUp, TheRadialFourVelocityIsMeasuredAlongTheRadius) {
+  const solver::Scene scene =
+      solver::load_scene(std::string(RELSPH_SCENE_DIR) + "/michel_accretion_3d.toml");
+  const std::unique_ptr<PointReference> ref = make_point_reference(scene);
+  ASSERT_TRUE(ref->radial());
+  solver::ParticleTable t;
+  t.dimension = 3;
+  const double xs[4][3] = {{7.0, 0.0, 0.0}, {0.0, -9.0, 1.0}, {3.0, 4.0, 5.0}, {20.0, 0.0, 0.0}};
+  const double delta[4] = {0.02, -0.05, 0.0, 0.5};
+  double err = 0.0;
+  double mag = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const PointSample q = ref->at(xs[k], 3, 0.0);
+    const double r = std::sqrt(xs[k][0] * xs[k][0] + xs[k][1] * xs[k][1] + xs[k][2] * xs[k][2]);
+    for (int d = 0; d < 3; ++d) {
+      t.x.push_back(xs[k][d]);
+      // Particle 2 moves across its radius (along (4, -3, 0)/5) as well: no radial error.
+      const double across = k == 2 ? 0.01 * (d == 0 ? 0.8 : d == 1 ? -0.6 : 0.0) : 0.0;
+      t.v.push_back((1.0 + delta[k]) * q.v[static_cast<std::size_t>(d)] + across);
+    }
+    t.N.push_back(q.N());
+    t.n.push_back(q.rho);
+    t.P.push_back(q.p);
+    t.nu.push_back(1e-3 * (k + 1));
+    t.frozen.push_back(0);
+    if (r > 12.0) continue;  // outside the region
+    double vr = 0.0;
+    for (int d = 0; d < 3; ++d) vr += q.v[static_cast<std::size_t>(d)] * xs[k][d] / r;
+    const double volume = t.nu.back() / t.N.back();
+    err += volume * std::abs(delta[k] * q.W * vr);
+    mag += volume * std::abs(q.W * vr);
+  }
+  t.count = 4;
+  NormOptions options;
+  options.region_min = 6.0;
+  options.region_max = 12.0;
+  options.dimension = 3;
+  const ErrorNorms e = l1_errors_at_points(t, 0.0, *ref, options);
+  ASSERT_TRUE(e.l1_relative.count("ur"));
+  EXPECT_NEAR(e.l1_relative.at("ur"), err / mag, 1e-12);
+  EXPECT_GT(e.l1_relative.at("v"), e.l1_relative.at("ur"));  // v sees the motion across too
+  EXPECT_EQ(e.particles_measured, 3);
 }
 
 // About a moving hole (verification/stress/michel_boosted.toml) the harness's reference boosts

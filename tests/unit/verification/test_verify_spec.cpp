@@ -115,6 +115,13 @@ TEST(VerifySpec, BadGatesNameTheFileAndKey) {
   EXPECT_NE(michel_error("verify.fields=[\"N\", \"vt\"]").find("unknown field 'vt'"),
             std::string::npos);
   EXPECT_EQ(michel_error("verify.expect_failure=\"accretion rate\""), "");
+  // "ur" (the radial four-velocity) is measured about a hole, and nowhere else.
+  EXPECT_EQ(michel_error("verify.min_order={ur = 0.8}"), "");
+  EXPECT_EQ(michel_error("verify.fields=[\"n\", \"ur\"]"), "");
+  const std::string ur =
+      error_of("[verify.min_order]\nur = 0.8\n[verify.max_counters]\nrejected_steps = 0\n");
+  EXPECT_NE(ur.find("is not measured for reference = 'wall_shock' in 1-D"), std::string::npos)
+      << ur;
   const std::string unknown = error_of("[verify.max_counters]\nfloors = 1\n");
   EXPECT_NE(unknown.find("floors"), std::string::npos) << unknown;
   // The angular momentum is measured for the boosted vortex only.

@@ -68,6 +68,9 @@ class PointReference {
     for (int d = 0; d < dimension; ++d) r2 += x[d] * x[d];
     return std::sqrt(r2);
   }
+  /// Whether the flow is radial about the centre: then the harness also measures "ur", the
+  /// radial four-velocity radial_flux / (r^2 n).
+  virtual bool radial() const { return false; }
   /// r^2 N* v^r about the centre, in its rest frame, of the state (N*, n, v) at (x, t): the
   /// baryons per unit time and solid angle that cross the sphere there (sqrt(-g) = 1). About the
   /// origin: r^2 N* v.x/r.
