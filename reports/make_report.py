@@ -130,8 +130,8 @@ def external_points(external, scene_name):
 
 
 def point_figures(name, scene, root, out):
-    """2-D/3-D scenes with a point reference (vortex, Noh): fields against the distance r from
-    the origin, every particle against the exact value at its position, and colour maps."""
+    """2-D/3-D scenes with a point reference (vortex, Noh, Michel): fields against the distance r
+    from the centre (the reference's radius: about a moving hole, in its rest frame), every particle against the exact value at its position, and colour maps."""
     runs = [r for r in scene.get("runs", []) if "profile" in r and not failed(r) and (root / r["profile"]).is_file()]
     if not runs:
         return []
@@ -144,7 +144,7 @@ def point_figures(name, scene, root, out):
         ax.plot(d["r"][live], d[field][live], ".", ms=1.5, color="tab:blue",
                 label=f"{finest['particles']} per unit length")
         ax.plot(d["r"][live], d["ref_" + field][live], ".", ms=0.8, color="black", label="exact at each particle")
-        ax.set_xlabel("distance from the origin $r$")
+        ax.set_xlabel("distance $r$ from the centre (a moving hole's: in its rest frame)")
         ax.set_ylabel(label)
     axes[0, 0].legend(fontsize=8)
     fig.suptitle(f"{name}: every particle at t = {num(finest.get('time')):.4g} ({scene.get('reference', '')})",

@@ -52,18 +52,18 @@ void write_point_profile(const fs::path& path, const solver::ParticleTable& t,
   out << "x,y" << (d == 3 ? ",z" : "") << ",r,N,n,v,P,u,K,frozen,ref_N,ref_n,ref_v,ref_P\n"
       << std::setprecision(12);
   for (std::size_t i = 0; i < t.count; ++i) {
-    double r2 = 0.0;
     double v2 = 0.0;
     for (std::size_t k = 0; k < d; ++k) {
       out << t.x[i * d + k] << ',';
-      r2 += t.x[i * d + k] * t.x[i * d + k];
       v2 += t.v[i * d + k] * t.v[i * d + k];
     }
     const PointSample s = ref.at(&t.x[i * d], t.dimension, time);
     const double vr = std::sqrt(s.v[0] * s.v[0] + s.v[1] * s.v[1] + s.v[2] * s.v[2]);
-    out << std::sqrt(r2) << ',' << t.N[i] << ',' << t.n[i] << ',' << std::sqrt(v2) << ',' << t.P[i]
-        << ',' << t.u[i] << ',' << (t.K.empty() ? 0.0 : t.K[i]) << ',' << int(t.frozen[i]) << ','
-        << s.N() << ',' << s.rho << ',' << vr << ',' << s.p << '\n';
+    // r: the distance that the reference's regions measure (about a moving hole, in its frame).
+    out << ref.radius(&t.x[i * d], t.dimension, time) << ',' << t.N[i] << ',' << t.n[i] << ','
+        << std::sqrt(v2) << ',' << t.P[i] << ',' << t.u[i] << ',' << (t.K.empty() ? 0.0 : t.K[i])
+        << ',' << int(t.frozen[i]) << ',' << s.N() << ',' << s.rho << ',' << vr << ',' << s.p
+        << '\n';
   }
   write_text_atomically(path, out.str());
 }
