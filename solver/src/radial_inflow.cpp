@@ -28,13 +28,13 @@ MichelInflow::MichelInflow(double gamma, double K, double sonic_radius, double m
   const double uc2 = mass / (2.0 * sonic_radius);
   const double denominator = 1.0 - (m + 3.0) * uc2;
   if (!(gamma > 1.0 && gamma <= 2.0) || !(K > 0.0) || !(mass > 0.0) || !(denominator > 0.0) ||
-      !(r_min > 0.0) || !(r_max > r_min)) {
+      !(r_min > 0.0) || !(sonic_radius > r_min) || !(r_max > sonic_radius)) {
     std::ostringstream msg;
     msg << "Michel inflow: no transonic solution for Gamma = " << gamma << ", K = " << K
         << ", sonic radius " << sonic_radius << ", M = " << mass
         << " (needs 1 < Gamma <= 2, K > 0, M > 0 and a sonic radius above (m + 3) M / 2 = "
         << 0.5 * (m + 3.0) * mass << ", m = 1/(Gamma - 1)), on r in [" << r_min << ", " << r_max
-        << "]";
+        << "] (which must hold the sonic radius)";
     throw InputError(msg.str());
   }
   const double Tc = m / (m + 1.0) * uc2 / denominator;
@@ -63,7 +63,10 @@ MichelInflow::MichelInflow(double gamma, double K, double sonic_radius, double m
         fall_time_[k] +
         dlog_r_ / 24.0 * (13.0 * (r_dt_dr[k] + r_dt_dr[k + 1]) - r_dt_dr[k - 1] - r_dt_dr[k + 2]);
   }
+  // The end nodes, outside every stencil, by the trapezoid rule (for completeness).
+  const std::size_t last = fall_time_.size() - 1;
   fall_time_[0] = fall_time_[1] - 0.5 * dlog_r_ * (r_dt_dr[0] + r_dt_dr[1]);
+  fall_time_[last] = fall_time_[last - 1] + 0.5 * dlog_r_ * (r_dt_dr[last - 1] + r_dt_dr[last]);
   const double at_sonic = interpolate(fall_time_, sonic_radius);
   for (double& t : fall_time_) t -= at_sonic;
 }
@@ -172,8 +175,10 @@ double MichelInflow::accretion_rate() const { return 4.0 * std::numbers::pi * fl
 namespace {
 // The scene's flow in the hole's rest frame, tabulated from a step's travel inside the absorbing
 // radius (particles are removed at the start of the step after they cross it, and near the
-// singularity a step covers much of the radius) out to where the shells' particles can start
-// (about a moving hole they are moved outwards by less than |V| r_max, michel_on_first_slice).
+// singularity a step covers much of the radius) out to where the shells' particles can start:
+// about a moving hole they move outwards by about |v^r| |V| r, less than |V| r_max where
+// |v^r| < 1 far out (the bound is r0 / (1 - V.e); michel_on_first_slice stops with an error for
+// a particle beyond the table).
 std::shared_ptr<const MichelInflow> rest_flow(const Scene& scene) {
   const InitialState& in = scene.initial;
   const RadialZones& z = scene.domain.zones;

@@ -11,8 +11,10 @@
 #include "relsph/solver/initial_conditions.hpp"
 #include "relsph/solver/metric.hpp"
 #include "relsph/solver/radial_inflow.hpp"
+#include "relsph/solver/run.hpp"
 #include "relsph/solver/scene.hpp"
 #include "relsph/solver/scene_params.hpp"
+#include "scene_errors.hpp"
 
 namespace relsph::solver {
 namespace {
@@ -20,12 +22,7 @@ namespace {
 const std::string kScene = std::string(RELSPH_STRESS_SCENE_DIR) + "/michel_boosted.toml";
 
 std::string error_of(const std::vector<std::string>& overrides) {
-  try {
-    load_scene(kScene, overrides);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::load_error(kScene, overrides);
 }
 
 TEST(MovingHole, TheStateIsTheRestFlowBoostedAndMovesWithTheHole) {
@@ -96,8 +93,42 @@ TEST(MovingHole, ShellParticlesStartWhereTheirStreamLinesMeetTheFirstSlice) {
   EXPECT_GT(scene.domain.zones.radius<3>(0.0, placed[0]), 20.0);
   EXPECT_LT(scene.domain.zones.radius<3>(0.0, placed[1]), 20.0);
   EXPECT_NEAR(scene.domain.zones.radius<3>(0.0, placed[4]), 12.0, 1e-12);
-  // A particle close to the hole behind it falls inside the absorbing radius: left out.
-  EXPECT_TRUE(michel_on_first_slice(scene, {Vec<3>(-2.1, 0.0, 0.0)}).empty());
+  // A particle close to the hole behind it falls inside the absorbing radius: left out (it
+  // starts at 1.6 M; the scene absorbs inside 1.4 M).
+  EXPECT_EQ(michel_on_first_slice(scene, {Vec<3>(-2.05, 0.0, 0.0)}).size(), 1u);
+  const Scene wider = load_scene(kScene, {"domain.absorb_radius=1.8"});
+  EXPECT_TRUE(michel_on_first_slice(wider, {Vec<3>(-2.05, 0.0, 0.0)}).empty());
+}
+
+// The shells are laid out in the hole's rest frame: the layout about a moving hole is the one
+// about the hole at rest (the boost enters only when the particles are moved to t = 0).
+TEST(MovingHole, TheShellsAreTheRestFramesLayout) {
+  // (The flows' tables span different radii, so they agree to the interpolation's error.)
+  const Scene moving = load_scene(kScene);
+  const Scene at_rest = load_scene(std::string(RELSPH_SCENE_DIR) + "/michel_accretion_3d.toml",
+                                   {"domain.absorb_radius=1.4"});
+  const ShellLayout a = michel_shells(moving, 6);
+  const ShellLayout b = michel_shells(at_rest, 6);
+  EXPECT_NEAR(a.nu / b.nu, 1.0, 1e-9);
+  EXPECT_EQ(a.per_shell, b.per_shell);
+  ASSERT_EQ(a.radii.size(), b.radii.size());
+  for (std::size_t k = 0; k < a.radii.size(); ++k) EXPECT_NEAR(a.radii[k], b.radii[k], 1e-8);
+}
+
+// Behind a moving hole the reservoir runs out first (the slice t = const is later there in the
+// hole's time): with shells out to 20.5 M it does after 11.5 M, while ahead of the hole they
+// still reach 21 M, beyond what a check of the outermost particle overall would need.
+TEST(MovingHole, TheReservoirRunsOutBehindTheHoleFirst) {
+  RunOptions o;
+  o.particles = 6;
+  std::string what;
+  try {
+    run_scene(load_scene(kScene, {"initial.r_max=20.5"}), o);
+  } catch (const NumericalError& e) {
+    what = e.what();
+  }
+  EXPECT_NE(what.find("outer driven layer has run out at t = 11."), std::string::npos) << what;
+  EXPECT_NE(what.find("behind the hole"), std::string::npos) << what;
 }
 
 TEST(MovingHole, SceneKeysAreChecked) {

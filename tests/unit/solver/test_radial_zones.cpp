@@ -16,6 +16,7 @@
 #include "relsph/solver/radial_inflow.hpp"
 #include "relsph/solver/run.hpp"
 #include "relsph/solver/scene.hpp"
+#include "scene_errors.hpp"
 
 namespace relsph::solver {
 namespace {
@@ -23,12 +24,7 @@ namespace {
 const std::string kScene = std::string(RELSPH_SCENE_DIR) + "/michel_accretion_3d.toml";
 
 std::string error_of(const std::vector<std::string>& overrides) {
-  try {
-    load_scene(kScene, overrides);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::load_error(kScene, overrides);
 }
 
 // The baryons of the profile between radii a < b (composite Simpson, fine enough for 1e-9).

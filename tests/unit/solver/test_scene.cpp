@@ -7,6 +7,7 @@
 
 #include "relsph/solver/errors.hpp"
 #include "relsph/solver/scene.hpp"
+#include "scene_errors.hpp"
 
 namespace relsph::solver {
 namespace {
@@ -32,12 +33,7 @@ full = [100, 200, 400, 800]
 )";
 
 std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  try {
-    parse_scene(text, "scene.toml", overrides);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::parse_error(text, overrides);
 }
 
 TEST(Scene, ParsesAndResolves) {

@@ -91,6 +91,33 @@ struct RadialZones {
   }
 };
 
+/// Orthonormal axes of a moving centre's rest frame, the first along its motion (the coordinate
+/// axes for a centre at rest).
+inline std::array<std::array<double, 3>, 3> rest_frame_axes(const LorentzBoost& motion) {
+  if (motion.identity()) return {{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}};
+  const double speed = std::sqrt(motion.speed2());
+  const std::array<double, 3> e1{motion.velocity[0] / speed, motion.velocity[1] / speed,
+                                 motion.velocity[2] / speed};
+  // The coordinate axis least aligned with e1, made orthogonal to it, then e3 = e1 x e2.
+  std::size_t k = 0;
+  for (std::size_t d = 1; d < 3; ++d) {
+    if (std::abs(e1[d]) < std::abs(e1[k])) k = d;
+  }
+  std::array<double, 3> e2{0.0, 0.0, 0.0};
+  e2[k] = 1.0;
+  const double proj = e1[k];
+  double norm = 0.0;
+  for (std::size_t d = 0; d < 3; ++d) {
+    e2[d] -= proj * e1[d];
+    norm += e2[d] * e2[d];
+  }
+  norm = std::sqrt(norm);
+  for (double& c : e2) c /= norm;
+  const std::array<double, 3> e3{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                                 e1[0] * e2[1] - e1[1] * e2[0]};
+  return {e1, e2, e3};
+}
+
 struct Domain {
   std::array<Axis, 3> axis{};
   RadialZones zones;

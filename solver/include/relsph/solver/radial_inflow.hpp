@@ -28,8 +28,9 @@ struct Scene;
 
 class MichelInflow {
  public:
-  /// The flow on [r_min, r_max] (r_min > 0), tabulated in ln r and interpolated (cubic,
-  /// relative error below 1e-10). Throws InputError for parameters without a transonic flow.
+  /// The flow on [r_min, r_max] (0 < r_min < sonic_radius < r_max: the fall time is counted from
+  /// it), tabulated in ln r and interpolated (cubic, relative error below 1e-10). Throws
+  /// InputError for parameters without a transonic flow.
   MichelInflow(double gamma, double K, double sonic_radius, double mass, double r_min,
                double r_max);
 

@@ -34,43 +34,53 @@ void Simulation<PhysicsT>::apply_radial_zones() {
   counters_.absorbed += static_cast<long>(order_.remove(p_, keep_, [&](const auto& apply) {
     if constexpr (with_K) switch_.for_each_field(apply);
   }));
-  // The outermost particle in each of six cones about the centre's axes (the inflow runs
-  // through the reservoir alike in every direction about a hole at rest; about a moving one the
-  // computing frame's time slices it unevenly).
+  // The outermost particle in each of six caps (within 18 degrees) about axes of the centre's
+  // rest frame, the first along its motion: the inflow runs through the reservoir alike in every
+  // direction about a hole at rest, while about a moving one the computing frame's time slices it
+  // unevenly, and it runs out first behind the hole (on -V). Supports reach gamma times further
+  // along V in the rest frame (a computing-frame slice is stretched so), hence the margins' gamma.
+  const std::array<std::array<double, 3>, 3> axes = rest_frame_axes(z.motion);
+  const double stretch = z.motion.gamma();
+  constexpr double kCap = 0.95;  // cos 18 deg
   std::array<double, 6> r_far{};
   std::array<double, 6> h_far{};
   for (std::size_t i = 0; i < p_.n_real; ++i) {
     const std::array<double, 3> rel = z.relative<D>(t_, p_.x[i]);
     const double r = z.radius<D>(t_, p_.x[i]);
     p_.frozen[i] = z.driven(r) ? 1 : 0;
-    std::size_t cone = 0;
-    for (std::size_t d = 1; d < static_cast<std::size_t>(D); ++d) {
-      if (std::abs(rel[d]) > std::abs(rel[cone])) cone = d;
-    }
-    cone = 2 * cone + (rel[cone] < 0.0 ? 1 : 0);
-    if (r > r_far[cone]) {
-      r_far[cone] = r;
-      h_far[cone] = p_.h[i];
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double along = rel[0] * axes[a][0] + rel[1] * axes[a][1] + rel[2] * axes[a][2];
+      if (std::abs(along) < kCap * r) continue;
+      const std::size_t cap = 2 * a + (along < 0.0 ? 1 : 0);
+      if (r > r_far[cap]) {
+        r_far[cap] = r;
+        h_far[cap] = p_.h[i];
+      }
     }
     // An SPH particle needs driven neighbours across its whole support inside the inner radius.
-    if (!p_.frozen[i] && r - Kernel::support * p_.h[i] < z.absorb) {
+    if (!p_.frozen[i] && r - stretch * Kernel::support * p_.h[i] < z.absorb) {
       std::ostringstream msg;
       msg << "domain.absorb_radius = " << z.absorb << ": the driven layer from it to "
           << "domain.inner_radius = " << z.inner << " is thinner than the kernel support "
-          << Kernel::support * p_.h[i] << " of particle " << p_.id[i] << " at r = " << r
+          << stretch * Kernel::support * p_.h[i] << " of particle " << p_.id[i] << " at r = " << r
           << " (t = " << t_ << "); lower the absorbing radius or raise the inner one";
       throw NumericalError(msg.str());
     }
   }
   // The outer reservoir moves inwards with the flow: it must cover the supports of the SPH
   // particles at the outer radius for the whole run, in every direction.
-  for (std::size_t c = 0; c < 2 * static_cast<std::size_t>(D) && std::isfinite(z.outer); ++c) {
-    if (r_far[c] >= z.outer + Kernel::support * h_far[c]) continue;
-    const char axis = "xyz"[c / 2];
+  // (A cap without particles, in a run of lower dimension or a sparse reservoir, is not judged.)
+  for (std::size_t c = 0; c < 6 && std::isfinite(z.outer); ++c) {
+    if (r_far[c] == 0.0 || r_far[c] >= z.outer + stretch * Kernel::support * h_far[c]) continue;
+    const std::string towards = !z.motion.identity()
+                                    ? (c == 0   ? "ahead of the hole"
+                                       : c == 1 ? "behind the hole"
+                                                : "across its motion")
+                                    : std::string("towards ") + (c % 2 ? "-" : "+") + "xyz"[c / 2];
     std::ostringstream msg;
     msg << "the outer driven layer has run out at t = " << t_ << " (step " << steps_
-        << "): its outermost particle towards " << (c % 2 ? "-" : "+") << axis
-        << " is at r = " << r_far[c] << ", within a kernel support (" << Kernel::support * h_far[c]
+        << "): its outermost particle " << towards << " is at r = " << r_far[c]
+        << ", within a kernel support (" << stretch * Kernel::support * h_far[c]
         << ") of domain.outer_radius = " << z.outer
         << "; place the shells further out (initial.r_max) or end the run earlier";
     throw NumericalError(msg.str());
