@@ -9,6 +9,7 @@
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <utility>
 
 #include "relsph/solver/errors.hpp"
 #include "relsph/solver/scene.hpp"
@@ -179,13 +180,17 @@ namespace {
 // about a moving hole they move outwards by about |v^r| |V| r, less than |V| r_max where
 // |v^r| < 1 far out (the bound is r0 / (1 - V.e); michel_on_first_slice stops with an error for
 // a particle beyond the table).
-std::shared_ptr<const MichelInflow> rest_flow(const Scene& scene) {
+std::pair<double, double> table_range(const Scene& scene) {
   const InitialState& in = scene.initial;
   const RadialZones& z = scene.domain.zones;
-  const double inner = 0.1 * (z.absorb > 0.0 ? std::min(z.absorb, in.r_min) : in.r_min);
-  const double outer = in.r_max * (1.0 + std::sqrt(z.motion.speed2()));
-  return std::make_shared<const MichelInflow>(scene.gamma, in.K, in.sonic_radius, scene.metric.mass,
-                                              inner, outer);
+  return {0.1 * (z.absorb > 0.0 ? std::min(z.absorb, in.r_min) : in.r_min),
+          in.r_max * (1.0 + std::sqrt(z.motion.speed2()))};
+}
+
+std::shared_ptr<const MichelInflow> rest_flow(const Scene& scene) {
+  const auto [inner, outer] = table_range(scene);
+  return std::make_shared<const MichelInflow>(
+      scene.gamma, scene.initial.K, scene.initial.sonic_radius, scene.metric.mass, inner, outer);
 }
 }  // namespace
 
@@ -301,9 +306,7 @@ std::vector<Vec<3>> michel_on_first_slice(const Scene& scene, const std::vector<
   const LorentzBoost& boost = scene.domain.zones.motion;
   if (boost.identity()) return points;
   const auto flow = rest_flow(scene);
-  const InitialState& in = scene.initial;
-  const double lo_table = 0.1 * std::min(scene.domain.zones.absorb, in.r_min);
-  const double hi_table = in.r_max * (1.0 + std::sqrt(boost.speed2()));
+  const auto [lo_table, hi_table] = table_range(scene);
   std::vector<Vec<3>> out;
   out.reserve(points.size());
   for (const Vec<3>& x0 : points) {
