@@ -22,6 +22,15 @@ namespace relsph::solver {
 namespace {
 
 const std::string kScene = std::string(RELSPH_SCENE_DIR) + "/michel_accretion_3d.toml";
+// The zones' mechanics are tested on short runs at resolution 6, with the M4 kernel at eta = 1.5
+// (the scene's Wendland C4 at eta = 2.4 needs resolution 8 and an absorbing radius of 0.6).
+const std::vector<std::string> kSmallSupports = {"physics.kernel=m4", "physics.eta=1.5",
+                                                 "domain.absorb_radius=1.8"};
+
+std::vector<std::string> with_small_supports(std::vector<std::string> overrides) {
+  overrides.insert(overrides.begin(), kSmallSupports.begin(), kSmallSupports.end());
+  return overrides;
+}
 
 std::string error_of(const std::vector<std::string>& overrides) {
   return testing::load_error(kScene, overrides);
@@ -110,7 +119,7 @@ TEST(RadialZones, RemovalKeepsTheOrderAndEveryField) {
 }
 
 TEST(RadialZones, DrivenParticlesCarryTheExactStateAndAbsorbedOnesAreCounted) {
-  const Scene scene = load_scene(kScene);
+  const Scene scene = load_scene(kScene, kSmallSupports);
   RunOptions o;
   o.particles = 6;
   o.step_limit = 10;
@@ -160,7 +169,7 @@ TEST(RadialZones, LongStepsCarryDrivenParticlesPastTheAbsorbingRadiusHarmlessly)
   // At C_cfl = 1.2 a step carries the innermost driven particles far inside the absorbing
   // radius, near the singularity: they are left as they were until the next step removes them.
   for (const char* absorb : {"domain.absorb_radius=1.8", "domain.absorb_radius=0.3"}) {
-    const Scene scene = load_scene(kScene, {"time.cfl=1.2", absorb});
+    const Scene scene = load_scene(kScene, with_small_supports({"time.cfl=1.2", absorb}));
     RunOptions o;
     o.particles = 6;
     o.step_limit = 6;
@@ -177,7 +186,7 @@ std::string numerical_error_of(const std::vector<std::string>& overrides) {
   o.particles = 6;
   o.step_limit = 2;
   try {
-    run_scene(load_scene(kScene, overrides), o);
+    run_scene(load_scene(kScene, with_small_supports(overrides)), o);
   } catch (const NumericalError& e) {
     return e.what();
   }
