@@ -88,8 +88,9 @@ install(TARGETS relsph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY verification/scenes verification/stress DESTINATION ${RELSPH_INSTALL_DATADIR}/verification)
 install(FILES verification/baseline.json DESTINATION ${RELSPH_INSTALL_DATADIR}/verification)
 install(PROGRAMS reports/make_report.py reports/plot_exact.py DESTINATION ${RELSPH_INSTALL_DATADIR}/reports)
-# score_report.py: imported by make_report.py for `relsph score` reports.
-install(FILES reports/score_report.py DESTINATION ${RELSPH_INSTALL_DATADIR}/reports)
+# The modules make_report.py imports: what its parts share, its figures, and the score report.
+install(FILES reports/report_common.py reports/report_figures.py reports/score_report.py
+        DESTINATION ${RELSPH_INSTALL_DATADIR}/reports)
 # Other codes' ladders drawn in the work-precision figure (make_report.py finds them here).
 install(FILES verification/external/athena/athena_ladders.json
         DESTINATION ${RELSPH_INSTALL_DATADIR}/verification/external/athena)

@@ -9,7 +9,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from mpl_toolkits.axes_grid1.inset_locator import inset_axes, mark_inset
 
-from make_report import FIELDS, LABELS, fmt, gate_verdict, load_csv, tte_text
+from report_common import FIELDS, LABELS, fmt, gate_verdict, load_csv, tte_text
 
 
 def unit(ext):
