@@ -6,7 +6,9 @@ flow.
 Reads `final.h5` files that `relsph run` or `relsph verify` wrote for a Michel scene about a hole at
 rest (`metric.type = "kerr_schild"`, spin 0) and compares each SPH particle with the exact flow of
 `exact/michel.hpp` through the Python module `relsph_exact` (build/release/python). At the
-resolution R of the scene a bin of width about 8/R M holds one shell.
+resolution R of the scene a bin of width about 8/R M holds about one shell (a fixed-width bin
+can split one). Means and scatters are over particles, unweighted (the harness's L1 weights
+each particle by its volume).
 
 Run with Debian's interpreter:
     PYTHONPATH=build/release/python /usr/bin/python3 tools/michel_shells.py \
@@ -34,16 +36,23 @@ def radial_four_velocity(x, v, mass):
 
 def report(path, lo, hi, width):
     with h5py.File(path, "r") as f:
-        scene = tomllib.loads(f.attrs["scene"].decode())
-        if scene["metric"]["type"] != "kerr_schild" or scene["metric"].get("spin", 0.0) != 0.0:
-            raise SystemExit(f"{path}: metric.type must be kerr_schild with spin 0")
-        gamma = scene["physics"]["gamma"]
+        text = f.attrs.get("scene")
+        if text is None:
+            raise SystemExit(f"{path}: no 'scene' attribute (not written by relsph)")
+        scene = tomllib.loads(text.decode() if isinstance(text, bytes) else str(text))
+        metric = scene.get("metric", {})
+        initial = scene.get("initial", {})
+        if metric.get("type") != "kerr_schild" or metric.get("spin", 0.0) != 0.0 \
+                or initial.get("type") != "michel":
+            raise SystemExit(f"{path}: not a Michel scene about a hole at rest "
+                             "(initial.type = michel, metric.type = kerr_schild, spin 0)")
+        gamma = scene.get("physics", {}).get("gamma", 5.0 / 3.0)
         if isinstance(gamma, str):
             num, _, den = gamma.partition("/")
             gamma = float(num) / float(den or 1)
-        mass = scene["metric"].get("mass", 1.0)
-        flow = relsph_exact.MichelAccretion(gamma, scene["initial"]["sonic_radius"],
-                                            scene["initial"]["K"], mass)
+        mass = metric.get("mass", 1.0)
+        # sonic_radius and K are required keys of a Michel scene; gamma and mass have defaults.
+        flow = relsph_exact.MichelAccretion(gamma, initial["sonic_radius"], initial["K"], mass)
         p = f["particles"]
         live = p["frozen"][:] == 0
         x, v = p["x"][:][live], p["v"][:][live]
