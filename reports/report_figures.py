@@ -17,6 +17,28 @@ from report_common import (FIELDS, LABELS, external_points, failed, finite, fmt,
                            load_csv, measured_runs, num, orders)
 
 
+def saved(fig, path):
+    """Writes the figure as a PNG at 100 dpi, closes it, and returns path."""
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def zoom_inset(ax, runs, ref, field, zoom):
+    """An inset of ax over the window zoom = (x0, x1): each (data, colour) of runs as points (its
+    unfrozen particles), the reference ref (or None) as a line."""
+    ins = inset_axes(ax, width="38%", height="42%", loc="center left", borderpad=1.5)
+    for d, color in runs:
+        m = (d["x"] >= zoom[0]) & (d["x"] <= zoom[1]) & (d["frozen"] == 0)
+        ins.plot(d["x"][m], d[field][m], ".", ms=2, color=color)
+    if ref is not None:
+        m = (ref["x"] >= zoom[0]) & (ref["x"] <= zoom[1])
+        ins.plot(ref["x"][m], ref[field][m], "k-", lw=0.8)
+    ins.set_xlim(*zoom)
+    ins.tick_params(labelsize=7)
+    mark_inset(ax, ins, loc1=2, loc2=4, fc="none", ec="0.6", lw=0.6)
+
+
 def point_figures(name, scene, root, out):
     """2-D/3-D scenes with a point reference (vortex, Noh, Michel): fields against the distance r
     from the centre (the reference's radius: about a moving hole, in its rest frame), every particle against the exact value at its position, and colour maps."""
@@ -100,24 +122,13 @@ def profile_figure(name, scene, root, out):
             if shown[-1][field].max() / max(shown[-1][field].min(), 1e-300) > 1e3:
                 ax.set_yscale("log")
         if zoom and field in ("N", "v") and shown:
-            ins = inset_axes(ax, width="38%", height="42%", loc="center left", borderpad=1.5)
-            for d, color in zip(shown, ("tab:orange", "tab:blue")[-len(shown):]):
-                m = (d["x"] >= zoom[0]) & (d["x"] <= zoom[1]) & (d["frozen"] == 0)
-                ins.plot(d["x"][m], d[field][m], ".", ms=2, color=color)
-            if ref is not None:
-                m = (ref["x"] >= zoom[0]) & (ref["x"] <= zoom[1])
-                ins.plot(ref["x"][m], ref[field][m], "k-", lw=0.8)
-            ins.set_xlim(*zoom)
-            ins.tick_params(labelsize=7)
-            mark_inset(ax, ins, loc1=2, loc2=4, fc="none", ec="0.6", lw=0.6)
+            zoom_inset(ax, zip(shown, ("tab:orange", "tab:blue")[-len(shown):]), ref, field, zoom)
     axes[0, 0].legend(fontsize=8, loc="best")
     fig.suptitle(f"{name}: profiles at t = {num(finest.get('time')):.4g} ({scene.get('reference', '')})", fontsize=11)
     # Fixed margins: tight_layout cannot place the inset axes.
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.07, top=0.93, wspace=0.25, hspace=0.28)
     path = out / f"{name}_profiles.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return saved(fig, path)
 
 
 def convergence_figure(name, scene, out):
@@ -151,9 +162,7 @@ def convergence_figure(name, scene, out):
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     path = out / f"{name}_convergence.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return saved(fig, path)
 
 
 def work_precision_figure(metrics, out, external=()):
@@ -189,9 +198,7 @@ def work_precision_figure(metrics, out, external=()):
         ax.legend(fontsize=7)
     fig.tight_layout()
     path = out / "work_precision.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return saved(fig, path)
 
 
 def scaling_entries(metrics):
@@ -221,6 +228,4 @@ def scaling_figure(metrics, out):
     ax.legend(fontsize=7)
     fig.tight_layout()
     path = out / "scaling.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return saved(fig, path)

@@ -7,9 +7,9 @@ import html
 
 import matplotlib.pyplot as plt
 import numpy as np
-from mpl_toolkits.axes_grid1.inset_locator import inset_axes, mark_inset
 
 from report_common import FIELDS, LABELS, fmt, gate_verdict, load_csv, tte_text
+from report_figures import saved, zoom_inset
 
 
 def unit(ext):
@@ -45,23 +45,12 @@ def profile_figure(ext, root, out):
             if shown[-1][0][field].max() / max(shown[-1][0][field].min(), 1e-300) > 1e3:
                 ax.set_yscale("log")
         if zoom and field in ("N", "v") and shown:
-            ins = inset_axes(ax, width="38%", height="42%", loc="center left", borderpad=1.5)
-            for d, color in shown:
-                m = (d["x"] >= zoom[0]) & (d["x"] <= zoom[1]) & (d["frozen"] == 0)
-                ins.plot(d["x"][m], d[field][m], ".", ms=2, color=color)
-            if ref is not None:
-                m = (ref["x"] >= zoom[0]) & (ref["x"] <= zoom[1])
-                ins.plot(ref["x"][m], ref[field][m], "k-", lw=0.8)
-            ins.set_xlim(*zoom)
-            ins.tick_params(labelsize=7)
-            mark_inset(ax, ins, loc1=2, loc2=4, fc="none", ec="0.6", lw=0.6)
+            zoom_inset(ax, shown, ref, field, zoom)
     axes[0, 0].legend(fontsize=8, loc="best")
     fig.suptitle(f"{ext['label']} on {ext['scene']} at t = {finest['time']:.4g} ({ext['reference']})", fontsize=11)
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.07, top=0.93, wspace=0.25, hspace=0.28)
     path = out / f"score_{ext['scene']}_profiles.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return saved(fig, path)
 
 
 def convergence_figure(ext, out):
@@ -93,9 +82,7 @@ def convergence_figure(ext, out):
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     path = out / f"score_{ext['scene']}_convergence.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return saved(fig, path)
 
 
 def work_precision_figure(ext, out):
@@ -116,9 +103,7 @@ def work_precision_figure(ext, out):
     ax.legend(fontsize=8)
     fig.tight_layout()
     path = out / f"score_{ext['scene']}_work_precision.png"
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return saved(fig, path)
 
 
 def relsph_at(ext, resolution):
