@@ -149,6 +149,8 @@ bool is_point_reference(const std::string& reference) {
   return reference == "vortex" || reference == "noh" || reference == "michel";
 }
 
+bool is_radial_reference(const std::string& reference) { return reference == "michel"; }
+
 std::unique_ptr<PointReference> make_point_reference(const solver::Scene& scene) {
   const std::string& ref = scene.reference;
   if (ref == "vortex" && scene.initial.type == "vortex" && scene.dimension == 2) {

@@ -55,7 +55,7 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
     }
     if (std::find(all_fields().begin(), all_fields().end(), f) == all_fields().end() &&
         !(f == "vt" && scene.dimension > 1 && !is_point_reference(s.reference)) &&
-        !(f == "ur" && s.reference == "michel")) {
+        !(f == "ur" && is_radial_reference(s.reference))) {
       fail("fields", "unknown field '" + f +
                          "' (known: N, n, v, P; vt in 2-D/3-D planar scenes; ur with michel)");
     }
@@ -108,7 +108,7 @@ VerifySpec read_verify_spec(const solver::Scene& scene) {
       trajectory ? std::vector<std::string>{"x", "r"} : all_fields();
   if (!trajectory && scene.dimension > 1 && !is_point_reference(s.reference))
     measured.push_back("vt");
-  if (s.reference == "michel") measured.push_back("ur");  // the radial four-velocity
+  if (is_radial_reference(s.reference)) measured.push_back("ur");  // the radial four-velocity
   const auto check_measured = [&](const std::string& key, const std::string& field) {
     if (std::find(measured.begin(), measured.end(), field) != measured.end()) return;
     std::string known;

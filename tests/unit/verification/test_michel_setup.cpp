@@ -100,6 +100,8 @@ TEST(MichelSetUp, TheRadialFourVelocityIsMeasuredAlongTheRadius) {
       solver::load_scene(std::string(RELSPH_SCENE_DIR) + "/michel_accretion_3d.toml");
   const std::unique_ptr<PointReference> ref = make_point_reference(scene);
   ASSERT_TRUE(ref->radial());
+  EXPECT_TRUE(is_radial_reference(scene.reference));  // what verify_spec reads "ur" by
+  EXPECT_FALSE(is_radial_reference("vortex"));
   solver::ParticleTable t;
   t.dimension = 3;
   const double xs[4][3] = {{7.0, 0.0, 0.0}, {0.0, -9.0, 1.0}, {3.0, 4.0, 5.0}, {20.0, 0.0, 0.0}};

@@ -84,9 +84,12 @@ class PointReference {
   }
 };
 
-/// True for the references evaluated at points (vortex, noh): their scenes are not planar.
+/// True for the references evaluated at points (vortex, noh, michel): their scenes are not planar.
 bool is_point_reference(const std::string& reference);
-/// The point reference of the scene ([verify] reference = vortex or noh).
+/// True for the point references of a radial flow (michel; PointReference::radial() of their
+/// instances): their scenes also measure "ur".
+bool is_radial_reference(const std::string& reference);
+/// The point reference of the scene ([verify] reference = vortex, noh or michel).
 std::unique_ptr<PointReference> make_point_reference(const solver::Scene& scene);
 
 /// The exact trajectory of a test particle (trajectory_reference.cpp): test-particle scenes are
